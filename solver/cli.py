@@ -1,0 +1,97 @@
+"""Command line: python -m solver run | check | bench.
+
+Exit codes: 0 success, 2 bad input (a refused scene), 1 anything else. Errors are printed as one
+line; set DERKSEN_DEBUG=1 for the traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m solver", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run a scene and write its dataset (netCDF)")
+    r.add_argument("scene", help="scene YAML file, or the name of a scene in config/scenes/")
+    r.add_argument("-o", "--output", required=True, help="output netCDF file")
+    r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scene key, e.g. --set fluid.nu=0.05 (repeatable)")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    c = sub.add_parser("check", help="validate a scene and print what it implies, without running")
+    c.add_argument("scene")
+    c.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
+    b.add_argument("--json", action="store_true", help="print one JSON object")
+    return p
+
+
+def _partial_path(out: Path) -> Path:
+    return out.with_name(out.stem + ".partial" + out.suffix)
+
+
+def cmd_run(args) -> int:
+    from .errors import InstabilityError
+    from .io import write_netcdf
+    from .scene import load_scene
+    from .simulation import run_scene
+
+    scene = load_scene(args.scene, args.set)
+    out = Path(args.output)
+    try:
+        ds = run_scene(scene, progress=not args.no_progress)
+    except InstabilityError as exc:
+        if exc.partial is not None:
+            write_netcdf(exc.partial, _partial_path(out))
+            print(f"error: {exc}; what was recorded is in {_partial_path(out)}", file=sys.stderr)
+        else:
+            print(f"error: {exc}", file=sys.stderr)
+        return 1
+    write_netcdf(ds, out)
+    print(f"wrote {out} ({ds.attrs['steps_done']} steps, {float(ds['mlups']):.1f} MLUPS)")
+    return 0
+
+
+def cmd_check(args) -> int:
+    from .scene import load_scene, scene_info
+
+    scene = load_scene(args.scene, args.set)
+    info = scene_info(scene)
+    d = scene["domain"]
+    print(f"scene {scene['name']}: runnable")
+    print(f"  cells        {d['nx']} x {d['ny']} x {d['nz']} = {info.cells}")
+    print(f"  steps        {info.steps}")
+    print(f"  tau          {info.tau:.6g} (tau_minus {info.tau_minus:.6g}, Lambda {info.magic:.6g}, "
+          f"{scene['fluid']['collision']})")
+    print(f"  Mach (max)   {info.mach_expected:.3g}  [{info.mach_source}; limit {scene['limits']['mach_max']}]")
+    print(f"  memory       {info.memory_bytes / 2**20:.1f} MiB ({scene['fluid']['dtype']})")
+    return 0
+
+
+def main(argv=None) -> int:
+    from .errors import SceneError
+
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "run":
+            return cmd_run(args)
+        if args.command == "check":
+            return cmd_check(args)
+        if args.command == "bench":
+            from .bench import main as bench_main
+
+            return bench_main(args.json)
+    except SceneError as exc:
+        print("error: scene refused: " + "; ".join(exc.problems), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 1
+    except Exception as exc:  # one clear line, not a traceback
+        if os.environ.get("DERKSEN_DEBUG"):
+            raise
+        print(f"error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 1
+    return 1

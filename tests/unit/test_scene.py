@@ -1,0 +1,82 @@
+"""Bad scenes are refused before any step, with a message naming the key and what is allowed."""
+import pytest
+
+from solver.errors import SceneError
+from solver.scene import load_scene, parse_override, scene_info
+
+
+def refused(*overrides, base="couette"):
+    with pytest.raises(SceneError) as exc:
+        load_scene(base, list(overrides))
+    return " | ".join(exc.value.problems)
+
+
+def test_shipped_scenes_are_valid():
+    for name in ("couette", "poiseuille", "taylor_green"):
+        scene = load_scene(name)
+        assert scene["limits"]["mach_max"] == 0.3  # defaults filled from the schema
+
+
+def test_unknown_key_is_named_with_the_allowed_ones():
+    msg = refused("fluid.viscosity=0.1")
+    assert "unknown key 'fluid.viscosity'" in msg and "nu" in msg and "collision" in msg
+    assert "unknown key 'solver'" in refused("solver.x=1")
+
+
+def test_wrong_type_and_enum():
+    assert "'fluid.nu' must be of type number, got 'abc'" in refused("fluid.nu=abc")
+    msg = refused("fluid.collision=mrt")
+    assert "'fluid.collision'" in msg and "trt, bgk" in msg
+    assert "'domain.nx' must be of type integer" in refused("domain.nx=4.5")
+
+
+def test_out_of_range_values():
+    assert "'fluid.nu' = -0.1 is out of range; allowed: number > 0" in refused("fluid.nu=-0.1")
+    assert "'domain.nz'" in refused("domain.nz=1")
+    assert "'walls.top.velocity' must be a list of 2 to 2 items" in refused("walls.top.velocity=[0.1, 0, 0]")
+
+
+def test_missing_key():
+    with pytest.raises(SceneError) as exc:
+        load_scene({"name": "x", "domain": {"nx": 2, "ny": 2, "nz": 4}, "run": {"steps": 1}})
+    assert "missing key 'fluid'" in str(exc.value)
+
+
+def test_tau_too_close_to_half_is_refused():
+    msg = refused("fluid.nu=0.001")
+    assert "tau = 0.503" in msg and "limits.tau_min" in msg and "fluid.nu >" in msg
+    # tau <= 1/2 can never be allowed, not even by lowering the limit
+    assert "'limits.tau_min'" in refused("limits.tau_min=0.5")
+
+
+def test_mach_limit():
+    msg = refused("walls.top.velocity=[0.2, 0.0]")
+    assert "expected Mach number 0.346 (top wall speed)" in msg and "limits.mach_max" in msg
+    # a periodic box under a body force accelerates without bound
+    assert "free acceleration" in refused("body_force=[1e-4, 0, 0]", "run.steps=100000", base="taylor_green")
+    assert "Poiseuille" in refused("body_force=[1e-3, 0, 0]", base="poiseuille")
+
+
+def test_all_problems_are_reported_together():
+    with pytest.raises(SceneError) as exc:
+        load_scene("couette", ["fluid.viscosity=1", "domain.nx=0"])
+    assert len(exc.value.problems) == 2
+
+
+def test_overrides_parse_as_yaml():
+    assert parse_override("a.b=[1, 2]") == ("a.b", [1, 2])
+    assert parse_override("a=true") == ("a", True)
+    with pytest.raises(SceneError):
+        parse_override("novalue")
+
+
+def test_scene_info():
+    info = scene_info(load_scene("couette"))
+    assert info.tau == pytest.approx(0.8)
+    assert info.cells == 4 * 4 * 32
+    assert info.mach_expected == pytest.approx(0.02 * 3**0.5)
+
+
+def test_exponent_floats_are_numbers():
+    assert parse_override("fluid.nu=3e-5") == ("fluid.nu", 3e-5)
+    assert parse_override("x=1E3") == ("x", 1000.0)
