@@ -1,0 +1,353 @@
+"""Event-driven hard-sphere collisions inside a time step (paper Sec. III, Eqs. (1)-(3)).
+
+Within a step every sphere moves on a straight line with the velocity it has after the force
+update. The earliest contact is found, every sphere is moved to it, the Yamamoto et al. (2001)
+two-coefficient model is applied to the pair, and the search continues until the end of the
+step. Spheres therefore never overlap: a contact is resolved the instant it occurs.
+
+Collision model, for spheres i, j of radius a and equal mass, n the unit vector from i to j:
+  J_n = (1 + e)/2 (u_j - u_i).n,                                     Eq. (3)
+  c_c = (u_j - u_i) - [(u_j - u_i).n] n - a w_i x n - a w_j x n,      Eq. (2)
+  J_t = min(-mu J_n, |c_c| / 7),  J = J_n n + J_t c_c / |c_c|,         Eq. (3)
+  u_i += J, u_j -= J, w_i += 5/(2a) n x J, w_j += 5/(2a) n x J;       Eq. (1)
+with a fixed sphere j (or a wall): u_i += 2J, w_i += (5/a) n x J. mu = inf always sticks.
+
+Remedies for what dense beds do to event-driven codes:
+- Inelastic collapse (McNamara & Young 1994): with e < 1 a sphere bouncing on a resting one
+  makes a geometric series of ever closer collisions, infinitely many in finite time. As
+  Luding & McNamara (1998) propose, collisions whose normal impact speed is below `v_elastic`
+  are elastic (e -> 1); the series then no longer converges, and the energy such a collision
+  keeps is of the order of m v_elastic^2, which is chosen below anything measured.
+- Many weak collisions deep in a bed are processed one by one (as the paper does); a step that
+  needs more than `max_collisions` stops with CollisionBudgetError rather than looping forever.
+
+Neighbour search: a cell list builds, at the start of each step, the candidate pairs closer than
+2a + skin (skin larger than any relative displacement within the step), so the cost grows with
+the number of spheres, not its square; a sphere whose speed grows so much in a collision that
+it could leave its skin triggers a rebuild.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+INF = np.inf
+WALL_BOTTOM = -1
+WALL_TOP = -2
+NONE = -3
+
+
+class CollisionBudgetError(RuntimeError):
+    pass
+
+
+@njit(cache=True, inline="always")
+def _min_image(d, L):
+    if L > 0.0:
+        d -= L * math.floor(d / L + 0.5)
+    return d
+
+
+@njit(cache=True)
+def build_neighbours(x, fixed, cutoff, Lx, Ly):
+    """Candidate pairs (i < j, not both fixed) with centre distance < cutoff, from a cell list
+    periodic in x and y. Returns CSR (start, partners) listing each pair under both spheres."""
+    n = x.shape[0]
+    ncx = max(1, int(Lx // cutoff))
+    ncy = max(1, int(Ly // cutoff))
+    zmin = x[:, 2].min()
+    zmax = x[:, 2].max()
+    ncz = max(1, int((zmax - zmin) // cutoff) + 1)
+    head = -np.ones(ncx * ncy * ncz, dtype=np.int64)
+    nxt = -np.ones(n, dtype=np.int64)
+    cell = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        cx = int((x[i, 0] % Lx) / Lx * ncx) % ncx
+        cy = int((x[i, 1] % Ly) / Ly * ncy) % ncy
+        cz = min(ncz - 1, int((x[i, 2] - zmin) // cutoff))
+        c = (cz * ncy + cy) * ncx + cx
+        cell[i] = c
+        nxt[i] = head[c]
+        head[c] = i
+    cnt = np.zeros(n + 1, dtype=np.int64)
+    cap = 64 * n + 16
+    pi = np.empty(cap, dtype=np.int64)
+    pj = np.empty(cap, dtype=np.int64)
+    m = 0
+    c2 = cutoff * cutoff
+    for i in range(n):
+        c = cell[i]
+        cx = c % ncx
+        cy = (c // ncx) % ncy
+        cz = c // (ncx * ncy)
+        for dz in range(-1, 2):
+            z2 = cz + dz
+            if z2 < 0 or z2 >= ncz:
+                continue
+            for dy in range(-1, 2):
+                if ncy < 3 and dy != 0 and (ncy == 1 or dy == 1):
+                    continue  # fewer than 3 cells: visit each neighbour cell once
+                y2 = (cy + dy) % ncy
+                for dx in range(-1, 2):
+                    if ncx < 3 and dx != 0 and (ncx == 1 or dx == 1):
+                        continue
+                    x2 = (cx + dx) % ncx
+                    j = head[(z2 * ncy + y2) * ncx + x2]
+                    while j >= 0:
+                        if j > i and not (fixed[i] and fixed[j]):
+                            rx = _min_image(x[j, 0] - x[i, 0], Lx)
+                            ry = _min_image(x[j, 1] - x[i, 1], Ly)
+                            rz = x[j, 2] - x[i, 2]
+                            if rx * rx + ry * ry + rz * rz < c2:
+                                if m >= cap:
+                                    cap *= 2
+                                    pi = np.concatenate((pi, np.empty(cap - pi.size, np.int64)))
+                                    pj = np.concatenate((pj, np.empty(cap - pj.size, np.int64)))
+                                pi[m] = i
+                                pj[m] = j
+                                m += 1
+                                cnt[i + 1] += 1
+                                cnt[j + 1] += 1
+                        j = nxt[j]
+    start = np.cumsum(cnt)
+    fill = start[:-1].copy()
+    partners = np.empty(2 * m, dtype=np.int64)
+    for k in range(m):
+        i = pi[k]
+        j = pj[k]
+        partners[fill[i]] = j
+        fill[i] += 1
+        partners[fill[j]] = i
+        fill[j] += 1
+    return start, partners
+
+
+@njit(cache=True, inline="always")
+def _pair_time(x, v, i, j, d2, Lx, Ly):
+    """Time until spheres i and j touch (|r| = d) moving on straight lines; inf if never."""
+    rx = _min_image(x[j, 0] - x[i, 0], Lx)
+    ry = _min_image(x[j, 1] - x[i, 1], Ly)
+    rz = x[j, 2] - x[i, 2]
+    ux = v[j, 0] - v[i, 0]
+    uy = v[j, 1] - v[i, 1]
+    uz = v[j, 2] - v[i, 2]
+    b = rx * ux + ry * uy + rz * uz
+    if b >= 0.0:
+        return INF  # separating or at rest relative to each other
+    c = rx * rx + ry * ry + rz * rz - d2
+    if c <= 0.0:
+        return 0.0  # touching (to round-off) and approaching
+    uu = ux * ux + uy * uy + uz * uz
+    disc = b * b - uu * c
+    if disc < 0.0:
+        return INF
+    return c / (-b + math.sqrt(disc))  # stable form of (-b - sqrt(disc)) / uu
+
+
+@njit(cache=True)
+def _next_event(i, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners):
+    best = INF
+    who = NONE
+    d2 = 4.0 * a * a
+    if fixed[i]:
+        return best, who
+    for k in range(start[i], start[i + 1]):
+        j = partners[k]
+        t = _pair_time(x, v, i, j, d2, Lx, Ly)
+        if t < best:
+            best = t
+            who = j
+    if v[i, 2] < 0.0 and zlo > -INF:
+        t = max(0.0, (x[i, 2] - a - zlo) / -v[i, 2])
+        if t < best:
+            best = t
+            who = WALL_BOTTOM
+    if v[i, 2] > 0.0 and zhi < INF:
+        t = max(0.0, (zhi - a - x[i, 2]) / v[i, 2])
+        if t < best:
+            best = t
+            who = WALL_TOP
+    return best, who
+
+
+@njit(cache=True)
+def collide_pair(v, w, i, j, nx, ny, nz, a, e, mu, v_elastic, j_fixed):
+    """Apply Eqs. (1)-(3) to spheres i and j (j fixed or a wall if j_fixed, then j < 0 allowed)
+    with n = (nx, ny, nz) pointing from i to j. Returns the normal impact speed."""
+    if j_fixed:
+        dux = -v[i, 0]
+        duy = -v[i, 1]
+        duz = -v[i, 2]
+        wjx = 0.0
+        wjy = 0.0
+        wjz = 0.0
+    else:
+        dux = v[j, 0] - v[i, 0]
+        duy = v[j, 1] - v[i, 1]
+        duz = v[j, 2] - v[i, 2]
+        wjx = w[j, 0]
+        wjy = w[j, 1]
+        wjz = w[j, 2]
+    vn = dux * nx + duy * ny + duz * nz
+    ee = e if -vn >= v_elastic else 1.0
+    Jn = 0.5 * (1.0 + ee) * vn
+    # c_c = du - vn n - a (w_i + w_j) x n
+    sx = w[i, 0] + wjx
+    sy = w[i, 1] + wjy
+    sz = w[i, 2] + wjz
+    ccx = dux - vn * nx - a * (sy * nz - sz * ny)
+    ccy = duy - vn * ny - a * (sz * nx - sx * nz)
+    ccz = duz - vn * nz - a * (sx * ny - sy * nx)
+    cc = math.sqrt(ccx * ccx + ccy * ccy + ccz * ccz)
+    Ttx = 0.0
+    Tty = 0.0
+    Ttz = 0.0
+    if cc > 0.0:
+        Jt = cc / 7.0
+        if mu < INF:
+            Jt = min(-mu * Jn, Jt)
+        Ttx = Jt * ccx / cc
+        Tty = Jt * ccy / cc
+        Ttz = Jt * ccz / cc
+    Jx = Jn * nx + Ttx
+    Jy = Jn * ny + Tty
+    Jz = Jn * nz + Ttz
+    # n x J = n x J_t t exactly (n x n = 0): no spin from round-off when mu = 0
+    tx = ny * Ttz - nz * Tty
+    ty = nz * Ttx - nx * Ttz
+    tz = nx * Tty - ny * Ttx
+    if j_fixed:
+        v[i, 0] += 2.0 * Jx
+        v[i, 1] += 2.0 * Jy
+        v[i, 2] += 2.0 * Jz
+        k = 5.0 / a
+        w[i, 0] += k * tx
+        w[i, 1] += k * ty
+        w[i, 2] += k * tz
+    else:
+        v[i, 0] += Jx
+        v[i, 1] += Jy
+        v[i, 2] += Jz
+        v[j, 0] -= Jx
+        v[j, 1] -= Jy
+        v[j, 2] -= Jz
+        k = 2.5 / a
+        w[i, 0] += k * tx
+        w[i, 1] += k * ty
+        w[i, 2] += k * tz
+        w[j, 0] += k * tx
+        w[j, 1] += k * ty
+        w[j, 2] += k * tz
+    return -vn
+
+
+@njit(cache=True)
+def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_collisions,
+                start, partners, vmax_allowed, t_now):
+    """Advance from t_now to dt. Returns (t_reached, collisions, code): code 0 done, 1 a sphere
+    got faster than the neighbour list allows (rebuild and call again), 2 budget exceeded."""
+    n = x.shape[0]
+    tev = np.empty(n)
+    pev = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        tt, pp = _next_event(i, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+        tev[i] = t_now + tt
+        pev[i] = pp
+    ncoll = 0
+    while True:
+        i = 0
+        tmin = INF
+        for k in range(n):
+            if tev[k] < tmin:
+                tmin = tev[k]
+                i = k
+        tc = min(tmin, dt)
+        h = tc - t_now
+        if h > 0.0:
+            for k in range(n):
+                if not fixed[k]:
+                    x[k, 0] += v[k, 0] * h
+                    x[k, 1] += v[k, 1] * h
+                    x[k, 2] += v[k, 2] * h
+            t_now = tc
+        if tmin > dt:
+            return t_now, ncoll, 0
+        if ncoll >= max_collisions:
+            return t_now, ncoll, 2
+        j = pev[i]
+        if j >= 0:
+            rx = _min_image(x[j, 0] - x[i, 0], Lx)
+            ry = _min_image(x[j, 1] - x[i, 1], Ly)
+            rz = x[j, 2] - x[i, 2]
+            r = math.sqrt(rx * rx + ry * ry + rz * rz)
+            collide_pair(v, w, i, j, rx / r, ry / r, rz / r, a, e, mu, v_elastic, fixed[j])
+        elif j == WALL_BOTTOM:
+            collide_pair(v, w, i, -1, 0.0, 0.0, -1.0, a, e, mu, v_elastic, True)
+        else:
+            collide_pair(v, w, i, -1, 0.0, 0.0, 1.0, a, e, mu, v_elastic, True)
+        ncoll += 1
+        for p in (i, j):
+            if p >= 0 and not fixed[p]:
+                sp = math.sqrt(v[p, 0] ** 2 + v[p, 1] ** 2 + v[p, 2] ** 2)
+                if sp > vmax_allowed:
+                    return t_now, ncoll, 1
+        # events of i and j change, and so do those of spheres that expected to meet them
+        for k in range(n):
+            if k == i or k == j or pev[k] == i or (j >= 0 and pev[k] == j):
+                tt, pp = _next_event(k, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+                tev[k] = t_now + tt
+                pev[k] = pp
+
+
+def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic=0.0, max_collisions=10**6,
+            walls=(True, False)):
+    """Move all spheres over dt with event-driven collisions, in place.
+
+    box = (Lx, Ly, H): periodic in x and y; a bottom wall at z = 0 and a top wall at z = H when
+    walls = (bottom, top) says so. Returns the number of collisions processed.
+    """
+    Lx, Ly, H = (float(b) for b in box)
+    zlo = 0.0 if walls[0] else -np.inf
+    zhi = H if walls[1] else np.inf
+    mob = ~fixed
+    vmax = float(np.sqrt((v[mob] ** 2).sum(axis=1)).max()) if mob.any() else 0.0
+    t_now = 0.0
+    total = 0
+    while True:
+        # relative displacement within the step stays below the skin if speeds stay below
+        # skin / (2 dt); the skin adapts to the fastest sphere
+        skin = max(0.1 * a, 4.0 * vmax * dt)
+        start, partners = build_neighbours(x, fixed, 2 * a + skin, Lx, Ly)
+        t_now, n, code = _event_loop(x, v, w, fixed, float(a), Lx, Ly, zlo, zhi, float(dt), float(e),
+                                     float(mu), float(v_elastic), int(max_collisions - total),
+                                     start, partners, skin / (2 * dt), t_now)
+        total += n
+        if code == 0:
+            return total
+        if code == 2:
+            raise CollisionBudgetError(
+                f"more than {max_collisions} collisions in one step of {dt:g} (collisions.max_per_step); "
+                f"inelastic collapse or a jammed bed")
+        vmax = float(np.sqrt((v[mob] ** 2).sum(axis=1)).max())
+
+
+def min_gap(x, fixed, a, box, walls=(True, False)):
+    """Smallest surface gap between any two spheres (and with the walls), for overlap checks."""
+    Lx, Ly, H = box
+    start, partners = build_neighbours(x, np.zeros(len(x), bool), 2 * a + 0.5 * a, Lx, Ly)
+    gap = np.inf
+    for i in range(len(x)):
+        for j in partners[start[i]:start[i + 1]]:
+            if j > i:
+                r = x[j] - x[i]
+                r[0] -= Lx * np.floor(r[0] / Lx + 0.5)
+                r[1] -= Ly * np.floor(r[1] / Ly + 0.5)
+                gap = min(gap, np.sqrt(r @ r) - 2 * a)
+    mob = ~fixed
+    if walls[0] and mob.any():
+        gap = min(gap, float((x[mob, 2] - a).min()))
+    if walls[1] and mob.any():
+        gap = min(gap, float((H - a - x[mob, 2]).min()))
+    return gap

@@ -1,0 +1,84 @@
+"""Radial lubrication between sphere surfaces closer than delta (paper Eqs. (4)-(5)).
+
+Nguyen & Ladd (2002) correction for the unresolved gap, for equal spheres i, j of radius a:
+  F_lub = 3/2 pi rho nu a^2 (1/s - 1/delta) (n . du),   s <= delta,   F_lub = 0 otherwise,
+  F_lub,i = F_lub n,  F_lub,j = -F_lub n,   du = u_j - u_i,  s = |x_j - x_i| - 2a.
+Below s = eps the coefficient is held at its value at s = eps (saturation for surface roughness
+and stability). The paper prints the saturated form as (1/eps - 1/s), which changes sign below
+eps; we read it as the saturated value (1/eps - 1/delta), continuous at s = eps, which is what
+saturation means. Tangential lubrication is not modelled, as in the paper.
+
+Integration: the force is stiff (validation.md: relaxation rate ~8 per step at s = eps at the
+paper's settings), so it is applied implicitly. For one pair with coefficient c the normal
+relative velocity obeys d(vn)/dt = -k vn, k = 2c/m (c/m for a fixed partner), whose exact
+solution vn(dt) = vn exp(-k dt) is applied pair by pair (sequentially, Gauss-Seidel-like;
+Nguyen & Ladd solve the coupled set at once). This is unconditionally stable, exact for an
+isolated pair at constant gap, and conserves linear momentum exactly.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .collisions import _min_image
+
+
+@njit(cache=True, inline="always")
+def coefficient(s, a, rho, nu, delta, eps):
+    """c(s) in F_lub = c(s) (n . du): zero beyond delta, saturated below eps (Eq. (5))."""
+    if s > delta:
+        return 0.0
+    return 1.5 * math.pi * rho * nu * a * a * (1.0 / max(s, eps) - 1.0 / delta)
+
+
+@njit(cache=True)
+def apply(x, v, fixed, a, mass, rho, nu, delta, eps, dt, Lx, Ly, start, partners, force_out):
+    """Implicit lubrication impulses over one step, in place on v. force_out (n, 3) receives
+    the mean lubrication force over the step, m dv/dt, for the datasets."""
+    n = x.shape[0]
+    for i in range(n):
+        for k in range(start[i], start[i + 1]):
+            j = partners[k]
+            if j < i and not fixed[j]:
+                continue  # each mobile pair once; mobile-fixed pairs from the mobile side
+            if fixed[i]:
+                continue
+            rx = _min_image(x[j, 0] - x[i, 0], Lx)
+            ry = _min_image(x[j, 1] - x[i, 1], Ly)
+            rz = x[j, 2] - x[i, 2]
+            r = math.sqrt(rx * rx + ry * ry + rz * rz)
+            s = r - 2.0 * a
+            c = coefficient(s, a, rho, nu, delta, eps)
+            if c == 0.0:
+                continue
+            nx = rx / r
+            ny = ry / r
+            nz = rz / r
+            if fixed[j]:
+                vn = -(v[i, 0] * nx + v[i, 1] * ny + v[i, 2] * nz)
+                dvn = vn * (1.0 - math.exp(-c / mass * dt))  # change of u_i . n
+                v[i, 0] += dvn * nx
+                v[i, 1] += dvn * ny
+                v[i, 2] += dvn * nz
+                f = mass * dvn / dt
+                force_out[i, 0] += f * nx
+                force_out[i, 1] += f * ny
+                force_out[i, 2] += f * nz
+            else:
+                vn = ((v[j, 0] - v[i, 0]) * nx + (v[j, 1] - v[i, 1]) * ny + (v[j, 2] - v[i, 2]) * nz)
+                half = 0.5 * vn * (1.0 - math.exp(-2.0 * c / mass * dt))
+                v[i, 0] += half * nx
+                v[i, 1] += half * ny
+                v[i, 2] += half * nz
+                v[j, 0] -= half * nx
+                v[j, 1] -= half * ny
+                v[j, 2] -= half * nz
+                f = mass * half / dt
+                force_out[i, 0] += f * nx
+                force_out[i, 1] += f * ny
+                force_out[i, 2] += f * nz
+                force_out[j, 0] -= f * nx
+                force_out[j, 1] -= f * ny
+                force_out[j, 2] -= f * nz
