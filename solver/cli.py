@@ -1,4 +1,4 @@
-"""Command line: python -m solver run | check | bench.
+"""Command line: python -m solver run | check | bed | bench.
 
 Exit codes: 0 success, 2 bad input (a refused scene), 1 anything else. Errors are printed as one
 line; set DERKSEN_DEBUG=1 for the traceback.
@@ -23,6 +23,13 @@ def _parser() -> argparse.ArgumentParser:
     c = sub.add_parser("check", help="validate a scene and print what it implies, without running")
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    d = sub.add_parser("bed", help="generate a granular bed (fixed monolayer + poured spheres) as a dataset")
+    d.add_argument("-o", "--output", required=True, help="output netCDF file")
+    d.add_argument("--seed", type=int, help="random seed (independent seeds: independent beds)")
+    d.add_argument("--layers", type=int, help="sphere layers more (+1, case B+) or less (-1, case B-)")
+    d.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a key of config/bed.yaml, e.g. --set pour.friction=0.2")
+    d.add_argument("--no-progress", action="store_true")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     return p
@@ -70,6 +77,23 @@ def cmd_check(args) -> int:
     return 0
 
 
+def cmd_bed(args) -> int:
+    from .bed import generate, load_bed_config
+    from .io import write_netcdf
+
+    sets = list(args.set)
+    if args.seed is not None:
+        sets.append(f"seed={args.seed}")
+    if args.layers is not None:
+        sets.append(f"extra_layers={args.layers}")
+    ds = generate(load_bed_config(sets), progress=not args.no_progress)
+    write_netcdf(ds, args.output)
+    a = ds.attrs
+    print(f"wrote {args.output}: {a['n_fixed']} fixed + {a['n_mobile']} mobile spheres, sigma {a['sigma']:.3f}, "
+          f"phi {a['phi']:.3f}, bed height {a['bed_height']:.2f} a, z_rms {a['z_rms']:.2f} a")
+    return 0
+
+
 def main(argv=None) -> int:
     from .errors import SceneError
 
@@ -79,12 +103,14 @@ def main(argv=None) -> int:
             return cmd_run(args)
         if args.command == "check":
             return cmd_check(args)
+        if args.command == "bed":
+            return cmd_bed(args)
         if args.command == "bench":
             from .bench import main as bench_main
 
             return bench_main(args.json)
     except SceneError as exc:
-        print("error: scene refused: " + "; ".join(exc.problems), file=sys.stderr)
+        print("error: refused: " + "; ".join(exc.problems), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)

@@ -9,11 +9,14 @@ eps; we read it as the saturated value (1/eps - 1/delta), continuous at s = eps,
 saturation means. Tangential lubrication is not modelled, as in the paper.
 
 Integration: the force is stiff (validation.md: relaxation rate ~8 per step at s = eps at the
-paper's settings), so it is applied implicitly. For one pair with coefficient c the normal
-relative velocity obeys d(vn)/dt = -k vn, k = 2c/m (c/m for a fixed partner), whose exact
-solution vn(dt) = vn exp(-k dt) is applied pair by pair (sequentially, Gauss-Seidel-like;
-Nguyen & Ladd solve the coupled set at once). This is unconditionally stable, exact for an
-isolated pair at constant gap, and conserves linear momentum exactly.
+paper's settings), so it is applied implicitly, after the other forces have updated the
+velocities. For one pair with coefficient c the normal relative velocity obeys
+m d(vn)/dt = (other forces) - 2 c vn (c vn for a fixed partner); backward Euler gives
+vn_new = vn / (1 + k dt), k = 2c/m (c/m), applied pair by pair (sequentially, Gauss-Seidel-like;
+Nguyen & Ladd solve the coupled set at once). This is unconditionally stable, conserves linear
+momentum exactly, and keeps the right overdamped limit: two spheres pushed together by a force
+F approach at vn = -F/c even when k dt >> 1 (an exponential of the lubrication alone would let
+them stall).
 """
 from __future__ import annotations
 
@@ -58,7 +61,8 @@ def apply(x, v, fixed, a, mass, rho, nu, delta, eps, dt, Lx, Ly, start, partners
             nz = rz / r
             if fixed[j]:
                 vn = -(v[i, 0] * nx + v[i, 1] * ny + v[i, 2] * nz)
-                dvn = vn * (1.0 - math.exp(-c / mass * dt))  # change of u_i . n
+                kdt = c / mass * dt
+                dvn = vn * kdt / (1.0 + kdt)  # change of u_i . n
                 v[i, 0] += dvn * nx
                 v[i, 1] += dvn * ny
                 v[i, 2] += dvn * nz
@@ -68,7 +72,8 @@ def apply(x, v, fixed, a, mass, rho, nu, delta, eps, dt, Lx, Ly, start, partners
                 force_out[i, 2] += f * nz
             else:
                 vn = ((v[j, 0] - v[i, 0]) * nx + (v[j, 1] - v[i, 1]) * ny + (v[j, 2] - v[i, 2]) * nz)
-                half = 0.5 * vn * (1.0 - math.exp(-2.0 * c / mass * dt))
+                kdt = 2.0 * c / mass * dt
+                half = 0.5 * vn * kdt / (1.0 + kdt)
                 v[i, 0] += half * nx
                 v[i, 1] += half * ny
                 v[i, 2] += half * nz
