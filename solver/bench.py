@@ -46,7 +46,7 @@ def fluid_mlups(dtype: str, shape=PAPER_GRID, steps: int = 40, warmup: int = 4) 
     return fl.nx * fl.ny * fl.nz / best / 1e6
 
 
-def run(shape=PAPER_GRID) -> dict:
+def run(shape=PAPER_GRID, particles: bool = True) -> dict:
     import numba
 
     bw = stream_bandwidth()
@@ -58,6 +58,11 @@ def run(shape=PAPER_GRID) -> dict:
         res[f"mlups_{dt}"] = m
         res[f"roofline_mlups_{dt}"] = roof
         res[f"roofline_fraction_{dt}"] = m / roof
+    if particles:
+        pu = particle_update()
+        res.update(pu)
+        fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
+        res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
     return res
 
 
@@ -67,6 +72,10 @@ def format_table(res: dict) -> str:
     for dt in ("float64", "float32"):
         lines.append(f"fluid step {dt}: {res[f'mlups_{dt}']:7.1f} MLUPS   roofline "
                      f"{res[f'roofline_mlups_{dt}']:7.1f} MLUPS   fraction {res[f'roofline_fraction_{dt}']:.2f}")
+    if "particle_step_s" in res:
+        lines.append(f"particle update, 286 spheres on a bed at rest: {res['particle_step_s'] * 1e3:.2f} ms/step "
+                     f"({res['particle_over_fluid_step']:.2f} of the float64 fluid step), "
+                     f"{res['collisions_per_step']:.0f} collisions/step, {res['collisions_per_s']:.3g} collisions/s")
     return "\n".join(lines)
 
 
@@ -74,3 +83,46 @@ def main(as_json: bool = False) -> int:
     res = run()
     print(json.dumps(res) if as_json else format_table(res))
     return 0
+
+
+def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
+    """The particle update of the coupled step for the paper's 286 spheres (a = 6, nu = 0.1,
+    density ratio 4) on a poured bed at rest: net gravity, small random forces standing in for
+    the hydrodynamic ones, implicit lubrication and event-driven collisions (e = 1, mu = 0.1).
+    Returns seconds per step and collisions per second."""
+    import math
+
+    import xarray as xr
+
+    from .bed import generate, load_bed_config
+    from .collisions import advance, build_neighbours
+    from .lubrication import apply as lubricate
+
+    ds = xr.open_dataset(bed_path) if bed_path else generate(load_bed_config([f"seed={seed}"]), progress=False)
+    a = 6.0
+    x = np.column_stack([ds.x, ds.y, ds.z]) * a
+    fixed = ds.fixed.values.astype(bool)
+    box = (20 * a, 10 * a, 20 * a)
+    rng = np.random.default_rng(0)
+    v = np.zeros_like(x)
+    w = np.zeros_like(x)
+    mass = 4.0 * 4 / 3 * math.pi * a**3
+    g_net = 1.0e-5  # theta ~ 0.2 at Re ~ 0.12 gives g (1 - 1/4) ~ 1e-5 per step
+    force = np.zeros_like(x)
+    mob = ~fixed
+
+    def one_step():
+        v[mob, 2] -= g_net
+        v[mob] += rng.normal(scale=2e-6, size=(mob.sum(), 3))
+        start, partners = build_neighbours(x, fixed, 2 * a + 0.2 * a, box[0], box[1])
+        force[:] = 0
+        lubricate(x, v, fixed, a, mass, 1.0, 0.1, 0.2 * a, 2e-4 * a, 1.0, box[0], box[1], start, partners, force)
+        return advance(x, v, w, fixed, a, 1.0, box, 1.0, 0.1, v_elastic=0.0, walls=(True, True))
+
+    for _ in range(20):
+        one_step()
+    t = time.perf_counter()
+    n = sum(one_step() for _ in range(steps))
+    el = time.perf_counter() - t
+    return {"particle_step_s": el / steps, "collisions_per_step": n / steps,
+            "collisions_per_s": n / el if el > 0 else 0.0}

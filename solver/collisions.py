@@ -125,11 +125,15 @@ def build_neighbours(x, fixed, cutoff, Lx, Ly):
 
 
 @njit(cache=True, inline="always")
-def _pair_time(x, v, i, j, d2, Lx, Ly):
-    """Time until spheres i and j touch (|r| = d) moving on straight lines; inf if never."""
-    rx = _min_image(x[j, 0] - x[i, 0], Lx)
-    ry = _min_image(x[j, 1] - x[i, 1], Ly)
-    rz = x[j, 2] - x[i, 2]
+def _pair_time(x, v, tl, t_now, i, j, d2, Lx, Ly):
+    """Time after t_now until spheres i and j touch (|r| = d) moving on straight lines; inf if
+    never. Positions are stored at each sphere's own clock tl (delayed update), so a collision
+    costs O(neighbours), not O(spheres)."""
+    hi = t_now - tl[i]
+    hj = t_now - tl[j]
+    rx = _min_image(x[j, 0] + v[j, 0] * hj - x[i, 0] - v[i, 0] * hi, Lx)
+    ry = _min_image(x[j, 1] + v[j, 1] * hj - x[i, 1] - v[i, 1] * hi, Ly)
+    rz = x[j, 2] + v[j, 2] * hj - x[i, 2] - v[i, 2] * hi
     ux = v[j, 0] - v[i, 0]
     uy = v[j, 1] - v[i, 1]
     uz = v[j, 2] - v[i, 2]
@@ -147,7 +151,7 @@ def _pair_time(x, v, i, j, d2, Lx, Ly):
 
 
 @njit(cache=True)
-def _next_event(i, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners):
+def _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners):
     best = INF
     who = NONE
     d2 = 4.0 * a * a
@@ -155,17 +159,18 @@ def _next_event(i, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners):
         return best, who
     for k in range(start[i], start[i + 1]):
         j = partners[k]
-        t = _pair_time(x, v, i, j, d2, Lx, Ly)
+        t = _pair_time(x, v, tl, t_now, i, j, d2, Lx, Ly)
         if t < best:
             best = t
             who = j
+    zi = x[i, 2] + v[i, 2] * (t_now - tl[i])
     if v[i, 2] < 0.0 and zlo > -INF:
-        t = max(0.0, (x[i, 2] - a - zlo) / -v[i, 2])
+        t = max(0.0, (zi - a - zlo) / -v[i, 2])
         if t < best:
             best = t
             who = WALL_BOTTOM
     if v[i, 2] > 0.0 and zhi < INF:
-        t = max(0.0, (zhi - a - x[i, 2]) / v[i, 2])
+        t = max(0.0, (zhi - a - zi) / v[i, 2])
         if t < best:
             best = t
             who = WALL_TOP
@@ -251,11 +256,13 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
     n = x.shape[0]
     tev = np.empty(n)
     pev = np.empty(n, dtype=np.int64)
+    tl = np.full(n, t_now)  # each sphere's own clock: x[k] is its position at time tl[k]
     for i in range(n):
-        tt, pp = _next_event(i, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+        tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
         tev[i] = t_now + tt
         pev[i] = pp
     ncoll = 0
+    code = 0
     while True:
         i = 0
         tmin = INF
@@ -263,20 +270,21 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
             if tev[k] < tmin:
                 tmin = tev[k]
                 i = k
-        tc = min(tmin, dt)
-        h = tc - t_now
-        if h > 0.0:
-            for k in range(n):
-                if not fixed[k]:
-                    x[k, 0] += v[k, 0] * h
-                    x[k, 1] += v[k, 1] * h
-                    x[k, 2] += v[k, 2] * h
-            t_now = tc
         if tmin > dt:
-            return t_now, ncoll, 0
+            t_now = dt
+            break
         if ncoll >= max_collisions:
-            return t_now, ncoll, 2
+            code = 2
+            break
+        t_now = max(t_now, tmin)
         j = pev[i]
+        for p in (i, j):  # bring the two partners to the collision time
+            if p >= 0 and not fixed[p]:
+                h = t_now - tl[p]
+                x[p, 0] += v[p, 0] * h
+                x[p, 1] += v[p, 1] * h
+                x[p, 2] += v[p, 2] * h
+                tl[p] = t_now
         if j >= 0:
             rx = _min_image(x[j, 0] - x[i, 0], Lx)
             ry = _min_image(x[j, 1] - x[i, 1], Ly)
@@ -288,17 +296,28 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
         else:
             collide_pair(v, w, i, -1, 0.0, 0.0, 1.0, a, e, mu, v_elastic, True)
         ncoll += 1
+        fast = False
         for p in (i, j):
             if p >= 0 and not fixed[p]:
                 sp = math.sqrt(v[p, 0] ** 2 + v[p, 1] ** 2 + v[p, 2] ** 2)
                 if sp > vmax_allowed:
-                    return t_now, ncoll, 1
+                    fast = True
+        if fast:
+            code = 1
+            break
         # events of i and j change, and so do those of spheres that expected to meet them
         for k in range(n):
             if k == i or k == j or pev[k] == i or (j >= 0 and pev[k] == j):
-                tt, pp = _next_event(k, x, v, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+                tt, pp = _next_event(k, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
                 tev[k] = t_now + tt
                 pev[k] = pp
+    for k in range(n):  # synchronise every clock to the time reached
+        if not fixed[k]:
+            h = t_now - tl[k]
+            x[k, 0] += v[k, 0] * h
+            x[k, 1] += v[k, 1] * h
+            x[k, 2] += v[k, 2] * h
+    return t_now, ncoll, code
 
 
 def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic=0.0, max_collisions=10**6,
