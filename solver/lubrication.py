@@ -36,6 +36,18 @@ def coefficient(s, a, rho, nu, delta, eps):
     return 1.5 * math.pi * rho * nu * a * a * (1.0 / max(s, eps) - 1.0 / delta)
 
 
+@njit(cache=True, inline="always")
+def _kick(v, force_out, i, dv, nx, ny, nz, mass, dt):
+    """u_i += dv n, and the mean force m dv / dt along n into force_out."""
+    f = mass * dv / dt
+    v[i, 0] += dv * nx
+    v[i, 1] += dv * ny
+    v[i, 2] += dv * nz
+    force_out[i, 0] += f * nx
+    force_out[i, 1] += f * ny
+    force_out[i, 2] += f * nz
+
+
 @njit(cache=True)
 def apply(x, v, fixed, a, mass, rho, nu, delta, eps, dt, Lx, Ly, start, partners, force_out):
     """Implicit lubrication impulses over one step, in place on v. force_out (n, 3) receives
@@ -62,28 +74,10 @@ def apply(x, v, fixed, a, mass, rho, nu, delta, eps, dt, Lx, Ly, start, partners
             if fixed[j]:
                 vn = -(v[i, 0] * nx + v[i, 1] * ny + v[i, 2] * nz)
                 kdt = c / mass * dt
-                dvn = vn * kdt / (1.0 + kdt)  # change of u_i . n
-                v[i, 0] += dvn * nx
-                v[i, 1] += dvn * ny
-                v[i, 2] += dvn * nz
-                f = mass * dvn / dt
-                force_out[i, 0] += f * nx
-                force_out[i, 1] += f * ny
-                force_out[i, 2] += f * nz
+                _kick(v, force_out, i, vn * kdt / (1.0 + kdt), nx, ny, nz, mass, dt)  # change of u_i . n
             else:
                 vn = ((v[j, 0] - v[i, 0]) * nx + (v[j, 1] - v[i, 1]) * ny + (v[j, 2] - v[i, 2]) * nz)
                 kdt = 2.0 * c / mass * dt
                 half = 0.5 * vn * kdt / (1.0 + kdt)
-                v[i, 0] += half * nx
-                v[i, 1] += half * ny
-                v[i, 2] += half * nz
-                v[j, 0] -= half * nx
-                v[j, 1] -= half * ny
-                v[j, 2] -= half * nz
-                f = mass * half / dt
-                force_out[i, 0] += f * nx
-                force_out[i, 1] += f * ny
-                force_out[i, 2] += f * nz
-                force_out[j, 0] -= f * nx
-                force_out[j, 1] -= f * ny
-                force_out[j, 2] -= f * nz
+                _kick(v, force_out, i, half, nx, ny, nz, mass, dt)
+                _kick(v, force_out, j, -half, nx, ny, nz, mass, dt)

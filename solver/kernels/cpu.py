@@ -126,6 +126,14 @@ def _row_force(z, y, g, use_field, field, fx, fy, fz):
             fz[x] = g[2]
 
 
+@njit(inline="always", boundscheck=False)
+def _row_state(h, z, y, buf, z_periodic, uwall, g, use_field, field, rows):
+    """Gather row (z, y) into buf and put rho - 1, u and F into rows[0:7]."""
+    _gather_row(h, z, y, buf, z_periodic, uwall)
+    _row_force(z, y, g, use_field, field, rows[4], rows[5], rows[6])
+    _row_moments(buf, rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6])
+
+
 @njit(parallel=True, boundscheck=False)
 def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, uwall, g, use_field, field):
     """One lattice-Boltzmann step h_in -> h_out (post-collision to post-collision).
@@ -144,19 +152,10 @@ def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, uwall, g, use_fiel
     km = 1.0 - 0.5 * omega_m
     for z in prange(nz):
         buf = np.empty((nq, nx), dtype=h_in.dtype)
-        drho = np.empty(nx)
-        ux = np.empty(nx)
-        uy = np.empty(nx)
-        uz = np.empty(nx)
-        fx = np.empty(nx)
-        fy = np.empty(nx)
-        fz = np.empty(nx)
-        usq = np.empty(nx)
-        uf = np.empty(nx)
+        rows = np.empty((9, nx))
+        drho, ux, uy, uz, fx, fy, fz, usq, uf = rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6], rows[7], rows[8]
         for y in range(ny):
-            _gather_row(h_in, z, y, buf, z_periodic, uwall)
-            _row_force(z, y, g, use_field, field, fx, fy, fz)
-            _row_moments(buf, drho, ux, uy, uz, fx, fy, fz)
+            _row_state(h_in, z, y, buf, z_periodic, uwall, g, use_field, field, rows)
             for x in range(nx):
                 usq[x] = ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x]
                 uf[x] = ux[x] * fx[x] + uy[x] * fy[x] + uz[x] * fz[x]
@@ -201,17 +200,10 @@ def moments(h, z_periodic, uwall, g, use_field, field, rho_out, u_out):
     nq, nz, ny, nx = h.shape
     for z in prange(nz):
         buf = np.empty((nq, nx), dtype=h.dtype)
-        drho = np.empty(nx)
-        fx = np.empty(nx)
-        fy = np.empty(nx)
-        fz = np.empty(nx)
-        ux = np.empty(nx)
-        uy = np.empty(nx)
-        uz = np.empty(nx)
+        rows = np.empty((7, nx))
+        drho, ux, uy, uz = rows[0], rows[1], rows[2], rows[3]
         for y in range(ny):
-            _gather_row(h, z, y, buf, z_periodic, uwall)
-            _row_force(z, y, g, use_field, field, fx, fy, fz)
-            _row_moments(buf, drho, ux, uy, uz, fx, fy, fz)
+            _row_state(h, z, y, buf, z_periodic, uwall, g, use_field, field, rows)
             for x in range(nx):
                 rho_out[z, y, x] = 1.0 + drho[x]
                 u_out[0, z, y, x] = ux[x]
