@@ -24,7 +24,8 @@ Remedies for what dense beds do to event-driven codes:
 Neighbour search: a cell list builds, at the start of each step, the candidate pairs closer than
 2a + skin (skin larger than any relative displacement within the step), so the cost grows with
 the number of spheres, not its square; a sphere whose speed grows so much in a collision that
-it could leave its skin triggers a rebuild.
+it could leave its skin triggers a rebuild. Predicted events sit in a binary heap and each sphere
+keeps its own clock, so a collision costs O(neighbours + log n).
 """
 from __future__ import annotations
 
@@ -248,36 +249,113 @@ def collide_pair(v, w, i, j, nx, ny, nz, a, e, mu, v_elastic, j_fixed):
     return -vn
 
 
+@njit(cache=True, inline="always")
+def _heap_push(ht, hi, hj, hci, hcj, size, t, i, j, ci, cj):
+    k = size
+    ht[k] = t
+    hi[k] = i
+    hj[k] = j
+    hci[k] = ci
+    hcj[k] = cj
+    while k > 0:
+        p = (k - 1) // 2
+        if ht[p] <= ht[k]:
+            break
+        ht[p], ht[k] = ht[k], ht[p]
+        hi[p], hi[k] = hi[k], hi[p]
+        hj[p], hj[k] = hj[k], hj[p]
+        hci[p], hci[k] = hci[k], hci[p]
+        hcj[p], hcj[k] = hcj[k], hcj[p]
+        k = p
+    return size + 1
+
+
+@njit(cache=True)
+def _heap_grow(ht, hi, hj, hci, hcj, cap):
+    return (np.concatenate((ht, np.empty(cap - ht.size))),
+            np.concatenate((hi, np.empty(cap - hi.size, np.int64))),
+            np.concatenate((hj, np.empty(cap - hj.size, np.int64))),
+            np.concatenate((hci, np.empty(cap - hci.size, np.int64))),
+            np.concatenate((hcj, np.empty(cap - hcj.size, np.int64))))
+
+
+@njit(cache=True, inline="always")
+def _heap_pop(ht, hi, hj, hci, hcj, size):
+    """Remove the root (read it before calling); returns the new size."""
+    size -= 1
+    ht[0] = ht[size]
+    hi[0] = hi[size]
+    hj[0] = hj[size]
+    hci[0] = hci[size]
+    hcj[0] = hcj[size]
+    k = 0
+    while True:
+        c = 2 * k + 1
+        if c >= size:
+            break
+        if c + 1 < size and ht[c + 1] < ht[c]:
+            c += 1
+        if ht[k] <= ht[c]:
+            break
+        ht[c], ht[k] = ht[k], ht[c]
+        hi[c], hi[k] = hi[k], hi[c]
+        hj[c], hj[k] = hj[k], hj[c]
+        hci[c], hci[k] = hci[k], hci[c]
+        hcj[c], hcj[k] = hcj[k], hcj[c]
+        k = c
+    return size
+
+
 @njit(cache=True)
 def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_collisions,
                 start, partners, vmax_allowed, t_now):
     """Advance from t_now to dt. Returns (t_reached, collisions, code): code 0 done, 1 a sphere
-    got faster than the neighbour list allows (rebuild and call again), 2 budget exceeded."""
+    got faster than the neighbour list allows (rebuild and call again), 2 budget exceeded.
+
+    Each mobile sphere has one predicted event in a binary heap, stamped with the collision
+    counts of the spheres involved; an event whose stamps no longer match (a partner collided
+    since) is stale: when it comes up, its sphere's next event is predicted anew (Rapaport,
+    The Art of Molecular Dynamics Simulation, ch. 14). A collision thus costs O(neighbours +
+    log n)."""
     n = x.shape[0]
-    tev = np.empty(n)
-    pev = np.empty(n, dtype=np.int64)
     tl = np.full(n, t_now)  # each sphere's own clock: x[k] is its position at time tl[k]
+    cnt = np.zeros(n, dtype=np.int64)
+    cap = 4 * n + 16
+    ht = np.empty(cap)
+    hi = np.empty(cap, dtype=np.int64)
+    hj = np.empty(cap, dtype=np.int64)
+    hci = np.empty(cap, dtype=np.int64)
+    hcj = np.empty(cap, dtype=np.int64)
+    size = 0
     for i in range(n):
-        tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
-        tev[i] = t_now + tt
-        pev[i] = pp
+        if not fixed[i]:
+            tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+            if t_now + tt <= dt:
+                size = _heap_push(ht, hi, hj, hci, hcj, size, t_now + tt, i, pp, 0, 0)
     ncoll = 0
     code = 0
-    while True:
-        i = 0
-        tmin = INF
-        for k in range(n):
-            if tev[k] < tmin:
-                tmin = tev[k]
-                i = k
-        if tmin > dt:
-            t_now = dt
-            break
+    while size > 0:
+        tmin = ht[0]
+        i = hi[0]
+        j = hj[0]
+        ci = hci[0]
+        cj = hcj[0]
+        size = _heap_pop(ht, hi, hj, hci, hcj, size)
+        if ci != cnt[i]:
+            continue  # i collided since; its newer prediction is in the heap
+        if j >= 0 and cj != cnt[j]:
+            # the partner changed course: predict i's next event anew from the current time
+            tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+            if t_now + tt <= dt:
+                if size + 1 >= cap:
+                    cap *= 2
+                    ht, hi, hj, hci, hcj = _heap_grow(ht, hi, hj, hci, hcj, cap)
+                size = _heap_push(ht, hi, hj, hci, hcj, size, t_now + tt, i, pp, cnt[i], cnt[pp] if pp >= 0 else 0)
+            continue
         if ncoll >= max_collisions:
             code = 2
             break
         t_now = max(t_now, tmin)
-        j = pev[i]
         for p in (i, j):  # bring the two partners to the collision time
             if p >= 0 and not fixed[p]:
                 h = t_now - tl[p]
@@ -299,18 +377,23 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
         fast = False
         for p in (i, j):
             if p >= 0 and not fixed[p]:
+                cnt[p] += 1
                 sp = math.sqrt(v[p, 0] ** 2 + v[p, 1] ** 2 + v[p, 2] ** 2)
                 if sp > vmax_allowed:
                     fast = True
         if fast:
             code = 1
             break
-        # events of i and j change, and so do those of spheres that expected to meet them
-        for k in range(n):
-            if k == i or k == j or pev[k] == i or (j >= 0 and pev[k] == j):
-                tt, pp = _next_event(k, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
-                tev[k] = t_now + tt
-                pev[k] = pp
+        for p in (i, j):  # new predictions for the two partners
+            if p >= 0 and not fixed[p]:
+                tt, pp = _next_event(p, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
+                if t_now + tt <= dt:
+                    if size + 1 >= cap:
+                        cap *= 2
+                        ht, hi, hj, hci, hcj = _heap_grow(ht, hi, hj, hci, hcj, cap)
+                    size = _heap_push(ht, hi, hj, hci, hcj, size, t_now + tt, p, pp, cnt[p], cnt[pp] if pp >= 0 else 0)
+    if code == 0:
+        t_now = dt
     for k in range(n):  # synchronise every clock to the time reached
         if not fixed[k]:
             h = t_now - tl[k]

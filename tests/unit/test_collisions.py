@@ -159,9 +159,11 @@ def test_no_overlap_and_no_energy_gain_long(seed, e, mu):
 
 def test_inelastic_collapse_is_stopped_by_the_budget_without_the_remedy():
     """A column of touching spheres on a fixed one, the top one falling, e = 0.3: the column
-    collapses inelastically (McNamara & Young 1994; measured: over 10^5 collisions within one
-    step). Without the remedy the step must stop with a clear error rather than loop; with it
-    (v_elastic) the same step ends after a few hundred collisions, with no overlap."""
+    collapses inelastically (McNamara & Young 1994): the collisions crowd together until
+    round-off ends the series (measured: 3e4 to over 1e5 collisions within one step, depending
+    on the order of simultaneous events). Without the remedy the step must stop with a clear
+    error rather than loop; with it (v_elastic) the same step ends after a few hundred
+    collisions (measured 259-409), with no overlap."""
     from solver.collisions import CollisionBudgetError
 
     def column():
@@ -175,10 +177,10 @@ def test_inelastic_collapse_is_stopped_by_the_budget_without_the_remedy():
     box = (10.0, 10.0, 40.0)
     x, fixed, v, w = column()
     with pytest.raises(CollisionBudgetError, match="collisions in one step"):
-        advance(x, v, w, fixed, A, 0.1, box, 0.3, 0.0, v_elastic=0.0, max_collisions=10**5)
+        advance(x, v, w, fixed, A, 0.1, box, 0.3, 0.0, v_elastic=0.0, max_collisions=10**4)
     x, fixed, v, w = column()
-    n = advance(x, v, w, fixed, A, 0.1, box, 0.3, 0.0, v_elastic=1e-3, max_collisions=10**5)
-    assert n < 10**4
+    n = advance(x, v, w, fixed, A, 0.1, box, 0.3, 0.0, v_elastic=1e-3, max_collisions=10**4)
+    assert n < 10**3
     assert min_gap(x, fixed, A, box) > -1e-9
 
 
