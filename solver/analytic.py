@@ -42,3 +42,44 @@ def taylor_green_rate(nu, k):
     """Decay rate of the velocity of the 2-D Taylor-Green vortex with wavenumber k in both
     directions: u ~ exp(-2 nu k^2 t)."""
     return 2 * nu * k * k
+
+
+# Sangani & Acrivos (1982), Int. J. Multiphase Flow 8, 343: drag on a simple cubic array,
+# F = 6 pi mu a U K(chi), chi = (c / c_max)^(1/3) = 2a/L, U the superficial velocity (their Eq. (60),
+# coefficients of their Table 1, as transcribed in the project's validation reference).
+SANGANI_ACRIVOS_Q = (1.000000, 1.418649, 2.012564, 2.331523, 2.564809, 2.584787, 2.873609, 3.340163,
+                     3.536763, 3.504092, 3.253622, 2.689757, 2.037769, 1.809341, 1.877347, 1.534685,
+                     0.9034708, 0.2857896, -0.5512626, -1.278724, 1.013350, 5.492491, 4.615388,
+                     -0.5736023, -2.865924, -4.709215, -6.870076, 0.1455304, 12.51891, 9.742811,
+                     -5.566269)
+
+
+def sangani_acrivos_K(chi):
+    """K = sum_{s=0}^{30} q_s chi^s (the full series)."""
+    chi = np.asarray(chi, dtype=float)
+    return sum(q * chi**s for s, q in enumerate(SANGANI_ACRIVOS_Q))
+
+
+def hasimoto_K(c):
+    """Dilute form, K = 1 / (1 - 1.7601 c^(1/3) + c - 1.5593 c^2 + 3.9799 c^(8/3) - 3.0734 c^(10/3))."""
+    c = np.asarray(c, dtype=float)
+    return 1.0 / (1 - 1.7601 * c ** (1 / 3) + c - 1.5593 * c**2 + 3.9799 * c ** (8 / 3) - 3.0734 * c ** (10 / 3))
+
+
+def array_drag(a, L, mu, U):
+    """Drag on a sphere of radius a in a simple cubic array of period L at superficial velocity U."""
+    return 6 * math.pi * mu * a * U * sangani_acrivos_K(2 * a / L)
+
+
+def hydrodynamic_radius(F, L, mu, U, lo=0.5, hi=None, tol=1e-12):
+    """The radius a whose array drag 6 pi mu a U K(2a/L) equals F (bisection; a K(2a/L) is
+    increasing in a)."""
+    target = F / (6 * math.pi * mu * U)
+    hi = 0.499 * L if hi is None else hi
+    f = lambda a: a * float(sangani_acrivos_K(2 * a / L)) - target
+    if f(lo) > 0 or f(hi) < 0:
+        raise ValueError(f"no radius in [{lo}, {hi}] gives drag {F}")
+    while hi - lo > tol * max(1.0, hi):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) < 0 else (lo, mid)
+    return 0.5 * (lo + hi)

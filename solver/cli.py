@@ -1,4 +1,4 @@
-"""Command line: python -m solver run | check | bed | bench.
+"""Command line: python -m solver run | check | bed | calibrate | bench.
 
 Exit codes: 0 success, 2 bad input (a refused scene), 1 anything else. Errors are printed as one
 line; set DERKSEN_DEBUG=1 for the traceback.
@@ -30,6 +30,12 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a key of config/bed.yaml, e.g. --set pour.friction=0.2")
     d.add_argument("--no-progress", action="store_true")
+    k = sub.add_parser("calibrate", help="hydrodynamic-radius calibration: add an entry to config/calibration.yaml")
+    k.add_argument("--a", type=float, required=True, help="target hydrodynamic radius (lattice spacings)")
+    k.add_argument("--nu", type=float, default=0.1)
+    k.add_argument("--kernel", default="roma3", choices=["roma3", "peskin4"])
+    k.add_argument("--dtype", default="float64", choices=["float64", "float32"])
+    k.add_argument("--box", type=float, default=4.0, help="box side in units of a (default 4)")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     return p
@@ -94,6 +100,18 @@ def cmd_bed(args) -> int:
     return 0
 
 
+def cmd_calibrate(args) -> int:
+    from .calibration import add_entry, calibrate
+
+    m = calibrate(args.a, args.nu, args.kernel, args.dtype, args.box)
+    cmd = (f"python -m solver calibrate --a {args.a} --nu {args.nu} --kernel {args.kernel} "
+           f"--dtype {args.dtype} --box {args.box}")
+    add_entry(m, cmd)
+    print(f"a = {m['a']:.4f} for a_g = {m['a_g']:.4f} (a - a_g = {m['a'] - m['a_g']:.4f}); "
+          f"no-slip residual {100 * m['residual_over_U']:.2f}% of U; written to config/calibration.yaml")
+    return 0
+
+
 def main(argv=None) -> int:
     from .errors import SceneError
 
@@ -105,6 +123,8 @@ def main(argv=None) -> int:
             return cmd_check(args)
         if args.command == "bed":
             return cmd_bed(args)
+        if args.command == "calibrate":
+            return cmd_calibrate(args)
         if args.command == "bench":
             from .bench import main as bench_main
 

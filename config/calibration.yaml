@@ -1,0 +1,51 @@
+# Hydrodynamic radius a for input radius a_g (solver/calibration.py); made by the
+# command stored with each entry. Lattice units.
+entries:
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 2.4551586827035896
+  a: 2.9999840767740205
+  L: 12
+  iterations: 3
+  spacing: 0.7
+  steps: 1016
+  residual_over_U: 0.0281490043563332
+  command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 3.5065005597031873
+  a: 3.9999752428776363
+  L: 16
+  iterations: 3
+  spacing: 0.7
+  steps: 1562
+  residual_over_U: 0.01551491318190693
+  command: python -m solver calibrate --a 4.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 4.538341457777616
+  a: 5.000969320018821
+  L: 20
+  iterations: 3
+  spacing: 0.7
+  steps: 2258
+  residual_over_U: 0.011583151537557207
+  command: python -m solver calibrate --a 5.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 5.557270649903682
+  a: 6.000326206396952
+  L: 24
+  iterations: 3
+  spacing: 0.7
+  steps: 3105
+  residual_over_U: 0.008635898109188073
+  command: python -m solver calibrate --a 6.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0

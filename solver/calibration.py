@@ -1,0 +1,112 @@
+"""Hydrodynamic radius calibration (Ladd 1994; paper Sec. III, third paragraph).
+
+A fixed sphere of input radius a_g sits in a fully periodic cubic box of side L in creeping
+flow driven by a uniform body force f. At steady state the drag equals f L^3 exactly (the
+momentum balance of the box), and the superficial velocity U is the mean fluid velocity over
+the box. The hydrodynamic radius a is the one for which the Sangani & Acrivos (1982) array drag
+6 pi mu a U K(2a/L), with the full series of their Eq. (60), equals the measured drag.
+
+The table (config/calibration.yaml) maps (kernel, dtype, nu, a_g) to a; scenes state a, and
+`a_g_for` inverts the table by interpolation. A combination that is not in the table is refused
+with the command that makes the entry.
+"""
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from . import analytic
+from .errors import SceneError
+from .fluid import Fluid
+from .ibm import SphereBoundary
+from .scene import CONFIG_DIR, read_yaml
+
+TABLE = CONFIG_DIR / "calibration.yaml"
+
+
+def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, g=1e-6,
+            relax_times=6.0, progress=None):
+    """Run the periodic-array problem to steady state; returns a dict with the hydrodynamic
+    radius, the drag, the superficial velocity and the no-slip residual."""
+    fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True)
+    ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations)
+    x = np.full((1, 3), L / 2.0)
+    zero = np.zeros((1, 3))
+    # the box's momentum relaxes on tau = rho L^3 / (6 pi mu a K): the fluid mass over the drag
+    # coefficient; relax_times of it leave exp(-6) ~ 2.5e-3 of the transient
+    tau = L**3 / (6 * math.pi * nu * a_g * float(analytic.sangani_acrivos_K(2 * a_g / L)))
+    steps = int(relax_times * tau)
+    t0 = time.perf_counter()
+    for s in range(steps):
+        F, _, res = ib.force(fl, x, zero, zero)
+        fl.step()
+        if progress and s % 500 == 0:
+            progress(s, steps)
+    _, u = fl.macroscopic()
+    U = float(u[0].mean())
+    drag = g * L**3  # steady-state momentum balance
+    return {"a_g": float(a_g), "L": int(L), "nu": float(nu), "kernel": kernel, "dtype": dtype,
+            "iterations": int(iterations), "spacing": float(spacing), "steps": steps,
+            "a": analytic.hydrodynamic_radius(drag, L, nu, U), "U": U,
+            "drag_ibm_over_fLcube": float(F[0, 0] / drag), "residual_over_U": res / U,
+            "wall_time_s": time.perf_counter() - t0}
+
+
+def load_table(path: Path = TABLE) -> list[dict]:
+    if not Path(path).exists():
+        return []
+    with open(path) as fh:
+        data = read_yaml(fh) or {}
+    return data.get("entries", [])
+
+
+def add_entry(entry: dict, command: str, path: Path = TABLE) -> None:
+    entries = [e for e in load_table(path)
+               if not (e["kernel"] == entry["kernel"] and e["dtype"] == entry["dtype"]
+                       and e["nu"] == entry["nu"] and e["a_g"] == entry["a_g"])]
+    entries.append({**{k: entry[k] for k in ("kernel", "dtype", "nu", "a_g", "a", "L", "iterations", "spacing",
+                                              "steps", "residual_over_U")}, "command": command})
+    entries.sort(key=lambda e: (e["kernel"], e["dtype"], e["nu"], e["a_g"]))
+    text = ("# Hydrodynamic radius a for input radius a_g (solver/calibration.py); made by the\n"
+            "# command stored with each entry. Lattice units.\n")
+    Path(path).write_text(text + yaml.safe_dump({"entries": entries}, sort_keys=False))
+
+
+def a_g_for(a, nu, kernel="roma3", dtype="float64", path: Path = TABLE) -> float:
+    """Input radius that gives hydrodynamic radius a, interpolated linearly in the table between
+    entries with the same kernel, dtype and nu; never extrapolated."""
+    rows = sorted((e["a"], e["a_g"]) for e in load_table(path)
+                  if e["kernel"] == kernel and e["dtype"] == dtype and math.isclose(e["nu"], nu))
+    cmd = f"python -m solver calibrate --a {a} --nu {nu} --kernel {kernel} --dtype {dtype}"
+    if not rows:
+        raise SceneError(f"no hydrodynamic-radius calibration for nu = {nu}, kernel {kernel}, {dtype}; make it with: {cmd}")
+    ha = np.array([r[0] for r in rows])
+    ag = np.array([r[1] for r in rows])
+    if not (ha[0] - 1e-6 <= a <= ha[-1] + 1e-6):
+        raise SceneError(f"hydrodynamic radius a = {a} is outside the calibration table for nu = {nu}, kernel "
+                         f"{kernel}, {dtype} (calibrated: {', '.join(f'{v:.3f}' for v in ha)}); make it with: {cmd}")
+    return float(np.interp(a, ha, ag))
+
+
+def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=2e-3, log=print):
+    """Find a_g whose hydrodynamic radius is a (secant iterations on a - a_g), in a box of side
+    ~box_over_a * a; returns the final measurement."""
+    L = int(round(box_over_a * a))
+    a_g = a - 0.4  # Ladd: a - a_g is typically half a lattice spacing or less
+    prev = None
+    for _ in range(6):
+        m = measure(a_g, L, nu, kernel, dtype)
+        log(f"a_g = {a_g:.4f}: a = {m['a']:.4f} (L = {L}, {m['steps']} steps, {m['wall_time_s']:.1f} s)")
+        if abs(m["a"] - a) < tol:
+            return m
+        if prev is None:
+            new = a_g + (a - m["a"])
+        else:
+            slope = (m["a"] - prev["a"]) / (m["a_g"] - prev["a_g"])
+            new = a_g + (a - m["a"]) / slope
+        prev, a_g = m, new
+    return m

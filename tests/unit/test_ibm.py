@@ -1,0 +1,109 @@
+"""Immersed boundary: kernel moments, surface points, momentum bookkeeping, no-slip residual,
+and the hydrodynamic radius against Sangani & Acrivos."""
+import math
+
+import numpy as np
+import pytest
+
+from solver import analytic
+from solver.fluid import Fluid
+from solver.ibm import SphereBoundary, delta1, surface_points
+
+
+@pytest.mark.parametrize("kind,sum_sq", [(0, 0.5), (1, 3 / 8)])
+def test_delta_kernel_moments(kind, sum_sq):
+    """Discrete moments that define the kernels (Roma et al. 1999; Peskin 2002): for every shift,
+    sum_i d(r - i) = 1, sum_i (r - i) d(r - i) = 0, and sum_i d^2 = 1/2 (3-point) or 3/8 (4-point)."""
+    for r in np.linspace(0, 1, 37):
+        i = np.arange(-4, 6)
+        d = np.array([delta1(r - k, kind) for k in i])
+        assert d.sum() == pytest.approx(1, abs=1e-14)
+        assert ((r - i) * d).sum() == pytest.approx(0, abs=1e-14)
+        assert (d**2).sum() == pytest.approx(sum_sq, abs=1e-14)
+
+
+def test_surface_points_are_near_uniform_at_0p7():
+    nrm, dV = surface_points(6.0, 0.7)
+    assert len(nrm) == round(4 * math.pi * 36 / 0.49)
+    X = 6.0 * nrm
+    d = np.sqrt(((X[:, None] - X[None]) ** 2).sum(-1)) + 1e9 * np.eye(len(X))
+    nn = d.min(axis=1)
+    assert 0.6 < nn.mean() < 0.8 and nn.min() > 0.45
+    assert dV * len(nrm) == pytest.approx(4 * math.pi * 36)
+
+
+def _moving_sphere(iterations):
+    L = 20
+    fl = Fluid((L, L, L), 0.1, z_periodic=True, force_field=True)
+    ib = SphereBoundary(4.0, iterations=iterations)
+    x = np.array([[10.2, 9.7, 10.4]])
+    v = np.array([[0.01, -0.004, 0.002]])
+    w = np.array([[0.0, 0.0015, -0.001]])
+    return fl, ib, x, v, w
+
+
+def _momentum(fl):
+    rho, u = fl.macroscopic()
+    return (rho * u).sum(axis=(1, 2, 3)) - 0.5 * fl.field.sum(axis=(1, 2, 3))
+
+
+def test_momentum_bookkeeping():
+    """What the sphere gains is what the fluid loses: over a stream-collide with the spread
+    force, the fluid momentum changes by exactly sum(field) (Guo forcing; periodic box), and the
+    force on the sphere is -sum(field). Round-off: 1e-15 relative to the force."""
+    fl, ib, x, v, w = _moving_sphere(3)
+    for _ in range(5):
+        F, T, _ = ib.force(fl, x, v, w)
+        fl.step()
+    F, T, _ = ib.force(fl, x, v, w)
+    p0 = _momentum(fl)
+    fl.step()
+    fl.field[:] = 0.0
+    p1 = _momentum(fl)
+    assert np.allclose(p1 - p0, -F[0], rtol=1e-9, atol=1e-15 * np.abs(F).max() * 1e3)
+
+
+def test_no_slip_residual_below_one_percent():
+    """After the forcing iterations the interpolated velocity at the surface points differs
+    from the surface velocity (translation + rotation) by < 1% of the sphere's velocity scale
+    |u_p| + a |w_p| (measured: 0.2-0.4% with 5 iterations after the start-up)."""
+    fl, ib, x, v, w = _moving_sphere(5)
+    scale = np.linalg.norm(v) + 4.0 * np.linalg.norm(w)
+    for _ in range(50):
+        _, _, res = ib.force(fl, x, v, w)
+        fl.step()
+    assert res < 0.01 * scale
+
+
+def test_hydrodynamic_radius_is_a_little_larger_than_the_input_radius():
+    """Ladd's calibration at the paper's resolution (a_g = 5.6 in a 24^3 periodic box, nu = 0.1):
+    at steady state the force the boundary exerts balances the body force on the box (within
+    0.5%), and the hydrodynamic radius exceeds a_g by at most half a lattice spacing (paper
+    Sec. III; measured 0.44; at a_g = 3 it is 0.51)."""
+    from solver.calibration import measure
+
+    m = measure(5.6, 24, nu=0.1)
+    assert abs(m["drag_ibm_over_fLcube"] - 1) < 5e-3
+    assert 0.0 < m["a"] - m["a_g"] <= 0.5
+
+
+def test_sangani_acrivos_series_against_hasimoto_and_reference_values():
+    """The full series of Eq. (60) agrees with the dilute (Hasimoto-type) form to < 1e-4 up to
+    chi = 0.5, and reproduces the tabulated values at a = 6 (validation reference)."""
+    for chi in np.linspace(0.05, 0.5, 10):
+        c = math.pi / 6 * chi**3
+        assert analytic.sangani_acrivos_K(chi) == pytest.approx(analytic.hasimoto_K(c), rel=1e-4)
+    for L, K in ((24, 2.8420), (32, 2.0215), (48, 1.5304), (64, 1.3561), (96, 1.2141)):
+        assert analytic.sangani_acrivos_K(12 / L) == pytest.approx(K, abs=1e-4)
+
+
+def test_calibration_table_lookup_and_refusal():
+    from solver.calibration import a_g_for
+    from solver.errors import SceneError
+
+    assert 5.4 < a_g_for(6.0, 0.1) < 5.6  # committed table: a = 6 needs a_g ~ 5.56
+    assert a_g_for(3.0, 0.1) < a_g_for(4.5, 0.1) < a_g_for(6.0, 0.1)
+    with pytest.raises(SceneError, match="python -m solver calibrate --a 6.0 --nu 0.05"):
+        a_g_for(6.0, 0.05)
+    with pytest.raises(SceneError, match="outside the calibration table"):
+        a_g_for(8.0, 0.1)
