@@ -63,6 +63,9 @@ def run(shape=PAPER_GRID, particles: bool = True) -> dict:
         res.update(pu)
         fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
         res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
+        ib = ibm_step()
+        res.update(ib)
+        res["ibm_over_fluid_step"] = ib["ibm_step_s"] / fluid_step_s
     return res
 
 
@@ -76,6 +79,10 @@ def format_table(res: dict) -> str:
         lines.append(f"particle update, 286 spheres on a bed at rest: {res['particle_step_s'] * 1e3:.2f} ms/step "
                      f"({res['particle_over_fluid_step']:.2f} of the float64 fluid step), "
                      f"{res['collisions_per_step']:.0f} collisions/step, {res['collisions_per_s']:.3g} collisions/s")
+    if "ibm_step_s" in res:
+        lines.append(f"immersed boundary, 286 spheres ({res['ibm_points']} points, 3 iterations): "
+                     f"{res['ibm_point_updates_per_s']:.3g} point updates/s, {res['ibm_step_s'] * 1e3:.1f} ms/step "
+                     f"({res['ibm_over_fluid_step']:.2f} of the fluid step); coupled step {res['coupled_mlups']:.1f} MLUPS")
     return "\n".join(lines)
 
 
@@ -126,3 +133,33 @@ def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
     el = time.perf_counter() - t
     return {"particle_step_s": el / steps, "collisions_per_step": n / steps,
             "collisions_per_s": n / el if el > 0 else 0.0}
+
+
+def ibm_step(steps: int = 3, seed: int = 1) -> dict:
+    """The immersed-boundary forcing for the paper's 286 spheres (a = 6, calibrated a_g) on the
+    paper's grid, with 3 forcing iterations, and the coupled fluid + IBM step."""
+    from .bed import generate, load_bed_config
+    from .calibration import a_g_for
+    from .ibm import SphereBoundary
+
+    ds = generate(load_bed_config([f"seed={seed}"]), progress=False)
+    a = 6.0
+    x = np.column_stack([ds.x, ds.y, ds.z]) * a
+    fl = Fluid(PAPER_GRID, nu=0.1, wall_velocity_top=(0.01, 0.0), force_field=True)
+    ib = SphereBoundary(a_g_for(a, 0.1), iterations=3)
+    v = np.zeros_like(x)
+    w = np.zeros_like(x)
+    ib.force(fl, x, v, w)  # compile
+    fl.step()
+    t_ibm = t_fluid = 0.0
+    for _ in range(steps):
+        t = time.perf_counter()
+        ib.force(fl, x, v, w)
+        t_ibm += time.perf_counter() - t
+        t = time.perf_counter()
+        fl.step()
+        t_fluid += time.perf_counter() - t
+    npts = len(x) * len(ib.normals)
+    cells = PAPER_GRID[0] * PAPER_GRID[1] * PAPER_GRID[2]
+    return {"ibm_points": npts, "ibm_point_updates_per_s": npts * steps / t_ibm,
+            "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
