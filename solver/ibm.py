@@ -27,12 +27,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
-from .kernels.cpu import CX, CY, CZ, OPP, W
 
 KERNELS = {"roma3": 0, "peskin4": 1}
-HALF_WIDTH = {0: 1.5, 1: 2.0}
 
 
 def surface_points(a: float, spacing: float = 0.7):
@@ -63,28 +61,45 @@ def delta1(r, kind):
     return 0.0
 
 
-@njit(cache=True)
-def interpolate(u, X, kind, out):
-    """out[L] = sum_x u(x) delta(x - X_L) over the kernel support (periodic x, y; z truncated)."""
-    nz, ny, nx = u.shape[1], u.shape[2], u.shape[3]
+@njit(cache=True, parallel=True)
+def support_weights(X, kind):
+    """First node index (N, 3) and 1-D kernel weights (N, 3, m) of each point's support,
+    m = 3 (Roma) or 4 (Peskin); node n has its centre at n + 1/2. The tensor product of the
+    three 1-D weights is the 3-D kernel, so 3m delta evaluations serve the m^3 nodes."""
+    m = 3 if kind == 0 else 4
     hw = 1.5 if kind == 0 else 2.0
-    for L in range(X.shape[0]):
+    n = X.shape[0]
+    i0 = np.empty((n, 3), dtype=np.int64)
+    wts = np.empty((n, 3, m))
+    for L in prange(n):
+        for d in range(3):
+            c = X[L, d] - 0.5
+            first = int(math.ceil(c - hw))
+            i0[L, d] = first
+            for k in range(m):
+                wts[L, d, k] = delta1(first + k - c, kind)
+    return i0, wts
+
+
+@njit(cache=True, parallel=True)
+def interpolate_w(u, i0, wts, out):
+    """out[L] = sum over the support of u(x) delta(x - X_L) (periodic x, y; z truncated)."""
+    nz, ny, nx = u.shape[1], u.shape[2], u.shape[3]
+    m = wts.shape[2]
+    for L in prange(i0.shape[0]):
         s0 = 0.0
         s1 = 0.0
         s2 = 0.0
-        xs = X[L, 0] - 0.5
-        ys = X[L, 1] - 0.5
-        zs = X[L, 2] - 0.5
-        for k in range(int(math.ceil(zs - hw)), int(math.floor(zs + hw)) + 1):
+        for a in range(m):
+            k = i0[L, 2] + a
             if k < 0 or k >= nz:
                 continue
-            dz = delta1(k - zs, kind)
-            for j in range(int(math.ceil(ys - hw)), int(math.floor(ys + hw)) + 1):
-                dyz = dz * delta1(j - ys, kind)
-                jj = j % ny
-                for i in range(int(math.ceil(xs - hw)), int(math.floor(xs + hw)) + 1):
-                    d = dyz * delta1(i - xs, kind)
-                    ii = i % nx
+            for b in range(m):
+                jj = (i0[L, 1] + b) % ny
+                wzy = wts[L, 2, a] * wts[L, 1, b]
+                for c in range(m):
+                    ii = (i0[L, 0] + c) % nx
+                    d = wzy * wts[L, 0, c]
                     s0 += d * u[0, k, jj, ii]
                     s1 += d * u[1, k, jj, ii]
                     s2 += d * u[2, k, jj, ii]
@@ -94,30 +109,37 @@ def interpolate(u, X, kind, out):
 
 
 @njit(cache=True)
-def spread(F, X, dV, kind, field):
-    """field(x) += sum_L F_L dV delta(x - X_L) (serial: spreading from neighbouring points races)."""
+def spread_w(F, dV, i0, wts, field):
+    """field(x) += sum_L F_L dV delta(x - X_L) (serial: neighbouring points share nodes)."""
     nz, ny, nx = field.shape[1], field.shape[2], field.shape[3]
-    hw = 1.5 if kind == 0 else 2.0
-    for L in range(X.shape[0]):
-        xs = X[L, 0] - 0.5
-        ys = X[L, 1] - 0.5
-        zs = X[L, 2] - 0.5
+    m = wts.shape[2]
+    for L in range(i0.shape[0]):
         f0 = F[L, 0] * dV
         f1 = F[L, 1] * dV
         f2 = F[L, 2] * dV
-        for k in range(int(math.ceil(zs - hw)), int(math.floor(zs + hw)) + 1):
+        for a in range(m):
+            k = i0[L, 2] + a
             if k < 0 or k >= nz:
                 continue
-            dz = delta1(k - zs, kind)
-            for j in range(int(math.ceil(ys - hw)), int(math.floor(ys + hw)) + 1):
-                dyz = dz * delta1(j - ys, kind)
-                jj = j % ny
-                for i in range(int(math.ceil(xs - hw)), int(math.floor(xs + hw)) + 1):
-                    d = dyz * delta1(i - xs, kind)
-                    ii = i % nx
+            for b in range(m):
+                jj = (i0[L, 1] + b) % ny
+                wzy = wts[L, 2, a] * wts[L, 1, b]
+                for c in range(m):
+                    ii = (i0[L, 0] + c) % nx
+                    d = wzy * wts[L, 0, c]
                     field[0, k, jj, ii] += d * f0
                     field[1, k, jj, ii] += d * f1
                     field[2, k, jj, ii] += d * f2
+
+
+def interpolate(u, X, kind, out):
+    i0, wts = support_weights(X, kind)
+    interpolate_w(u, i0, wts, out)
+
+
+def spread(F, X, dV, kind, field):
+    i0, wts = support_weights(X, kind)
+    spread_w(F, dV, i0, wts, field)
 
 
 class SphereBoundary:
@@ -147,16 +169,20 @@ class SphereBoundary:
         X = self.points(x)
         Us = self.surface_velocity(v, w)
         Ustar = np.empty_like(X)
-        interpolate_populations(fluid.h, fluid.z_periodic, fluid.uwall, fluid.g, X, self.kind, Ustar)
+        i0, wts = support_weights(X, self.kind)
+        # u* on the whole lattice with the parallel moments kernel (the field is zero), then
+        # interpolated to the points
+        _, ustar = fluid.macroscopic()
+        interpolate_w(ustar, i0, wts, Ustar)
         FL = np.zeros_like(X)
         U = Ustar.copy()
         Uf = np.empty_like(X)
         for _ in range(self.iterations):
             dF = 2.0 * rho * (Us - U)
             FL += dF
-            spread(dF, X, self.dV, self.kind, fluid.field)
+            spread_w(dF, self.dV, i0, wts, fluid.field)
             # u = u* + f / (2 rho): interpolating it needs the spread field only
-            interpolate(fluid.field, X, self.kind, Uf)
+            interpolate_w(fluid.field, i0, wts, Uf)
             U = Ustar + Uf / (2.0 * rho)
         residual = float(np.abs(Us - U).max())
         n = len(x)
@@ -165,57 +191,3 @@ class SphereBoundary:
         T = -np.cross(self.a_g * self.normals[None, :, :], FLs).sum(axis=1)
         return F, T, residual
 
-
-@njit(cache=True)
-def interpolate_populations(h, z_periodic, uwall, g, X, kind, out):
-    """Interpolate Guo's velocity u = (sum_q c_q f_q + g/2) / rho of the pre-collision state
-    (streamed from the stored h, as solver.kernels.cpu.moments does) without computing it on the
-    whole lattice: only the nodes of each point's kernel support are visited."""
-    nq, nz, ny, nx = h.shape
-    hw = 1.5 if kind == 0 else 2.0
-    for L in range(X.shape[0]):
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        xs = X[L, 0] - 0.5
-        ys = X[L, 1] - 0.5
-        zs = X[L, 2] - 0.5
-        for k in range(int(math.ceil(zs - hw)), int(math.floor(zs + hw)) + 1):
-            if (k < 0 or k >= nz) and not z_periodic:
-                continue
-            kk = k % nz
-            dz = delta1(k - zs, kind)
-            for j in range(int(math.ceil(ys - hw)), int(math.floor(ys + hw)) + 1):
-                dyz = dz * delta1(j - ys, kind)
-                jj = j % ny
-                for i in range(int(math.ceil(xs - hw)), int(math.floor(xs + hw)) + 1):
-                    d = dyz * delta1(i - xs, kind)
-                    ii = i % nx
-                    rho = 1.0
-                    jx = 0.5 * g[0]
-                    jy = 0.5 * g[1]
-                    jz = 0.5 * g[2]
-                    for q in range(nq):
-                        zq = kk - CZ[q]
-                        if zq < 0 or zq >= nz:
-                            if z_periodic:
-                                zq = zq % nz
-                            else:
-                                wall = 0 if zq < 0 else 1
-                                f = h[OPP[q], kk, jj, ii] + 6.0 * W[q] * (CX[q] * uwall[wall, 0] + CY[q] * uwall[wall, 1])
-                                rho += f
-                                jx += CX[q] * f
-                                jy += CY[q] * f
-                                jz += CZ[q] * f
-                                continue
-                        f = h[q, zq, (jj - CY[q]) % ny, (ii - CX[q]) % nx]
-                        rho += f
-                        jx += CX[q] * f
-                        jy += CY[q] * f
-                        jz += CZ[q] * f
-                    s0 += d * jx / rho
-                    s1 += d * jy / rho
-                    s2 += d * jz / rho
-        out[L, 0] = s0
-        out[L, 1] = s1
-        out[L, 2] = s2
