@@ -1,9 +1,16 @@
 """`python -m solver bench`: memory bandwidth and fluid MLUPS measured in one run.
 
-Bandwidth is a STREAM 'copy' (b = a, counted as 16 bytes read plus written per element) over
-two arrays of 1 GiB each, far larger than any cache, best of several repeats. The roofline of a
-two-lattice D3Q19 update is bandwidth / (2 * 19 * bytes per value): 304 bytes per cell in
-float64, 152 in float32.
+Bandwidth is a STREAM 'copy' (b = a, counted as STREAM counts it: 16 bytes read plus written
+per element) over two arrays of 1 GiB each, far larger than any cache, best of several repeats,
+measured two ways:
+- `bandwidth_GBps`: with ordinary stores, as the classic STREAM binary and as our fluid kernels
+  store. The hardware then also reads every destination line before writing it
+  (write-allocate), which neither count includes, so this is the roofline that matches the
+  kernel: bandwidth / (2 * 19 * bytes per value), 304 bytes per cell in float64, 152 in float32.
+- `bandwidth_nt_GBps`: the memcpy LLVM makes of the plain loop, which glibc performs with
+  non-temporal stores (no write-allocate): the machine's DRAM peak. The fractions against it
+  (`roofline_fraction_nt_*`) are what a kernel without write-allocate traffic (in-place AA
+  streaming or non-temporal stores) could approach.
 """
 from __future__ import annotations
 
@@ -19,17 +26,18 @@ from .lattice import BYTES_PER_CELL
 PAPER_GRID = (120, 60, 120)  # 20a x 10a x 20a at a = 6
 
 
-def stream_bandwidth(nbytes: int = 2**30, repeats: int = 6) -> float:
-    from .kernels.cpu import stream_copy
+def stream_bandwidth(nbytes: int = 2**30, repeats: int = 6, nontemporal: bool = False) -> float:
+    from .kernels.cpu import stream_copy, stream_copy_cached
 
+    copy = stream_copy if nontemporal else stream_copy_cached
     n = nbytes // 8
     a = np.ones(n)
     b = np.ones(n)
-    stream_copy(a, b)
+    copy(a, b)
     best = float("inf")
     for _ in range(repeats):
         t = time.perf_counter()
-        stream_copy(a, b)
+        copy(a, b)
         best = min(best, time.perf_counter() - t)
     return 16 * n / best / 1e9
 
@@ -50,14 +58,16 @@ def run(shape=PAPER_GRID, particles: bool = True) -> dict:
     import numba
 
     bw = stream_bandwidth()
-    res = {"bandwidth_GBps": bw, "grid": list(shape), "threads": numba.get_num_threads(),
-           "machine": platform.processor() or platform.machine()}
+    bw_nt = stream_bandwidth(nontemporal=True)
+    res = {"bandwidth_GBps": bw, "bandwidth_nt_GBps": bw_nt, "grid": list(shape),
+           "threads": numba.get_num_threads(), "machine": platform.processor() or platform.machine()}
     for dt in ("float64", "float32"):
         m = fluid_mlups(dt, shape)
         roof = bw * 1e9 / BYTES_PER_CELL[dt] / 1e6
         res[f"mlups_{dt}"] = m
         res[f"roofline_mlups_{dt}"] = roof
         res[f"roofline_fraction_{dt}"] = m / roof
+        res[f"roofline_fraction_nt_{dt}"] = m / (bw_nt * 1e9 / BYTES_PER_CELL[dt] / 1e6)
     if particles:
         pu = particle_update()
         res.update(pu)
@@ -71,10 +81,12 @@ def run(shape=PAPER_GRID, particles: bool = True) -> dict:
 
 def format_table(res: dict) -> str:
     lines = [f"grid {res['grid'][0]} x {res['grid'][1]} x {res['grid'][2]}, {res['threads']} threads",
-             f"memory bandwidth (STREAM copy)  {res['bandwidth_GBps']:8.1f} GB/s"]
+             f"memory bandwidth, STREAM copy, ordinary stores:    {res['bandwidth_GBps']:6.1f} GB/s (roofline basis)",
+             f"memory bandwidth, STREAM copy, non-temporal stores: {res['bandwidth_nt_GBps']:6.1f} GB/s"]
     for dt in ("float64", "float32"):
         lines.append(f"fluid step {dt}: {res[f'mlups_{dt}']:7.1f} MLUPS   roofline "
-                     f"{res[f'roofline_mlups_{dt}']:7.1f} MLUPS   fraction {res[f'roofline_fraction_{dt}']:.2f}")
+                     f"{res[f'roofline_mlups_{dt}']:7.1f} MLUPS   fraction {res[f'roofline_fraction_{dt}']:.2f}"
+                     f"   (of the non-temporal roofline: {res[f'roofline_fraction_nt_{dt}']:.2f})")
     if "particle_step_s" in res:
         lines.append(f"particle update, 286 spheres on a bed at rest: {res['particle_step_s'] * 1e3:.2f} ms/step "
                      f"({res['particle_over_fluid_step']:.2f} of the float64 fluid step), "

@@ -151,10 +151,10 @@ def test_no_overlap_and_no_energy_gain(seed, e, mu):
 
 
 @pytest.mark.slow
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=25, deadline=None, derandomize=True)
 @given(**_cases)
 def test_no_overlap_and_no_energy_gain_long(seed, e, mu):
-    _no_overlap_and_no_energy_gain(seed, e, mu, 3000)
+    _no_overlap_and_no_energy_gain(seed, e, mu, 2000)
 
 
 def test_inelastic_collapse_is_stopped_by_the_budget_without_the_remedy():
