@@ -21,7 +21,7 @@ import yaml
 
 from . import units
 from .errors import SceneError
-from .lattice import BYTES_PER_CELL, Q
+from .lattice import BYTES_PER_CELL
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "config"
 SCHEMA_PATH = CONFIG_DIR / "schema" / "scene.schema.yaml"

@@ -240,7 +240,6 @@ def stability(rho, u, umax):
     fastmath's no-NaN assumption would let the compiler drop exactly this check."""
     nz, ny, nx = rho.shape
     bad = 0
-    peak = 0.0
     u2max = umax * umax
     for z in prange(nz):
         for y in range(ny):
