@@ -57,6 +57,8 @@ class Fluid:
         self._u = None
         self.time = 0
         self.initialize()
+        # compile (or load from the disk cache) now, so that run time and MLUPS measure steps only
+        self._kernel(self.h, self.h_next, self.z_periodic, self.uwall, self.g, self.field)
 
     # ------------------------------------------------------------------ state
     def initialize(self, rho=None, u=None):

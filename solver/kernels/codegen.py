@@ -31,7 +31,11 @@ from pathlib import Path
 from ..lattice import C, OPP, Q, W
 
 FORCE_MODES = ("none", "uniform", "field")
-GENERATOR_VERSION = "4"
+# Below this many cells a step takes microseconds and the cost of waking the thread pool (and,
+# on a busy machine, of waiting for a descheduled thread at the barrier) dominates: such
+# grids get a serial kernel.
+PARALLEL_MIN_CELLS = 16384
+GENERATOR_VERSION = "5"
 
 
 def _lin(coeffs, names):
@@ -136,7 +140,7 @@ def generate(shape: tuple[int, int, int], force: str, dtype: str, omega_p: float
     head += [
         "",
         "",
-        "@njit(parallel=True, boundscheck=False, fastmath={'contract'}, cache=True)",
+        f"@njit(parallel={nx * ny * nz >= PARALLEL_MIN_CELLS}, boundscheck=False, fastmath={{'contract'}}, cache=True)",
         "def stream_collide(h_in, h_out, z_periodic, uwall, g, field):",
         '    """h_in (post-collision f*(t) - w) -> h_out (f*(t+1) - w); see cpu.stream_collide."""',
         "    gx = DT(g[0])",
