@@ -103,7 +103,10 @@ def test_fixed_partner_reverses_normal_velocity():
 
 
 def random_gas(rng, n, box, fixed_frac=0.0):
+    """n non-overlapping spheres by random sequential addition (jams near 0.38 in 3-D: keep the
+    volume fraction well below it, or this never ends)."""
     Lx, Ly, H = box
+    assert n * 4 / 3 * math.pi * A**3 / (Lx * Ly * (H - 2 * A)) < 0.32
     x = []
     while len(x) < n:
         p = rng.random(3) * [Lx, Ly, H - 2 * A] + [0, 0, A]
@@ -122,13 +125,13 @@ def random_gas(rng, n, box, fixed_frac=0.0):
 
 
 def _no_overlap_and_no_energy_gain(seed, e, mu, steps):
-    """Dense random configurations (volume fraction ~0.3) with random velocities, hundreds to
+    """Dense random configurations (volume fraction 0.29) with random velocities, hundreds to
     thousands of steps each, inelastic ones cooling towards collapse: the smallest surface gap stays >= -1e-9 a
     (round-off of the contact position), the kinetic energy never grows for e <= 1, and no step
     loops forever (the collapse remedy v_elastic is on)."""
     rng = np.random.default_rng(seed)
-    box = (8.0, 8.0, 8.0)
-    x, fixed = random_gas(rng, 40, box, fixed_frac=0.1)
+    box = (8.0, 8.0, 10.0)
+    x, fixed = random_gas(rng, 36, box, fixed_frac=0.1)  # volume fraction 0.29
     v = rng.normal(size=x.shape) * ~fixed[:, None]
     w = rng.normal(size=x.shape) * ~fixed[:, None]
     energy = lambda: 0.5 * (v**2).sum() + 0.2 * A**2 * (w**2).sum()
@@ -144,17 +147,17 @@ _cases = dict(seed=st.integers(0, 2**31 - 1), e=st.sampled_from([1.0, 0.9, 0.6])
               mu=st.sampled_from([0.0, 0.1, np.inf]))
 
 
-@settings(max_examples=6, deadline=None, derandomize=True)
+@settings(max_examples=20, deadline=None, derandomize=True)
 @given(**_cases)
 def test_no_overlap_and_no_energy_gain(seed, e, mu):
-    _no_overlap_and_no_energy_gain(seed, e, mu, 300)
+    _no_overlap_and_no_energy_gain(seed, e, mu, 1000)
 
 
 @pytest.mark.slow
-@settings(max_examples=25, deadline=None, derandomize=True)
+@settings(max_examples=100, deadline=None, derandomize=True)
 @given(**_cases)
 def test_no_overlap_and_no_energy_gain_long(seed, e, mu):
-    _no_overlap_and_no_energy_gain(seed, e, mu, 2000)
+    _no_overlap_and_no_energy_gain(seed, e, mu, 5000)
 
 
 def test_inelastic_collapse_is_stopped_by_the_budget_without_the_remedy():
