@@ -250,44 +250,40 @@ def collide_pair(v, w, i, j, nx, ny, nz, a, e, mu, v_elastic, j_fixed):
 
 
 @njit(cache=True, inline="always")
-def _heap_push(ht, hi, hj, hci, hcj, size, t, i, j, ci, cj):
+def _heap_swap(ht, hp, a, b):
+    ht[a], ht[b] = ht[b], ht[a]
+    for c in range(4):
+        hp[a, c], hp[b, c] = hp[b, c], hp[a, c]
+
+
+@njit(cache=True)
+def _heap_push(ht, hp, size, t, i, j, ci, cj):
+    """Insert event (t; i, j, stamps ci, cj), growing the arrays when full; returns them and
+    the new size."""
+    if size == ht.size:
+        ht = np.concatenate((ht, np.empty(ht.size)))
+        hp = np.concatenate((hp, np.empty_like(hp)))
     k = size
     ht[k] = t
-    hi[k] = i
-    hj[k] = j
-    hci[k] = ci
-    hcj[k] = cj
+    hp[k, 0] = i
+    hp[k, 1] = j
+    hp[k, 2] = ci
+    hp[k, 3] = cj
     while k > 0:
         p = (k - 1) // 2
         if ht[p] <= ht[k]:
             break
-        ht[p], ht[k] = ht[k], ht[p]
-        hi[p], hi[k] = hi[k], hi[p]
-        hj[p], hj[k] = hj[k], hj[p]
-        hci[p], hci[k] = hci[k], hci[p]
-        hcj[p], hcj[k] = hcj[k], hcj[p]
+        _heap_swap(ht, hp, p, k)
         k = p
-    return size + 1
-
-
-@njit(cache=True)
-def _heap_grow(ht, hi, hj, hci, hcj, cap):
-    return (np.concatenate((ht, np.empty(cap - ht.size))),
-            np.concatenate((hi, np.empty(cap - hi.size, np.int64))),
-            np.concatenate((hj, np.empty(cap - hj.size, np.int64))),
-            np.concatenate((hci, np.empty(cap - hci.size, np.int64))),
-            np.concatenate((hcj, np.empty(cap - hcj.size, np.int64))))
+    return ht, hp, size + 1
 
 
 @njit(cache=True, inline="always")
-def _heap_pop(ht, hi, hj, hci, hcj, size):
+def _heap_pop(ht, hp, size):
     """Remove the root (read it before calling); returns the new size."""
     size -= 1
     ht[0] = ht[size]
-    hi[0] = hi[size]
-    hj[0] = hj[size]
-    hci[0] = hci[size]
-    hcj[0] = hcj[size]
+    hp[0] = hp[size]
     k = 0
     while True:
         c = 2 * k + 1
@@ -297,11 +293,7 @@ def _heap_pop(ht, hi, hj, hci, hcj, size):
             c += 1
         if ht[k] <= ht[c]:
             break
-        ht[c], ht[k] = ht[k], ht[c]
-        hi[c], hi[k] = hi[k], hi[c]
-        hj[c], hj[k] = hj[k], hj[c]
-        hci[c], hci[k] = hci[k], hci[c]
-        hcj[c], hcj[k] = hcj[k], hcj[c]
+        _heap_swap(ht, hp, c, k)
         k = c
     return size
 
@@ -320,37 +312,30 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
     n = x.shape[0]
     tl = np.full(n, t_now)  # each sphere's own clock: x[k] is its position at time tl[k]
     cnt = np.zeros(n, dtype=np.int64)
-    cap = 4 * n + 16
-    ht = np.empty(cap)
-    hi = np.empty(cap, dtype=np.int64)
-    hj = np.empty(cap, dtype=np.int64)
-    hci = np.empty(cap, dtype=np.int64)
-    hcj = np.empty(cap, dtype=np.int64)
+    ht = np.empty(4 * n + 16)  # event times; hp holds (i, j, stamp of i, stamp of j)
+    hp = np.empty((4 * n + 16, 4), dtype=np.int64)
     size = 0
     for i in range(n):
         if not fixed[i]:
             tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
             if t_now + tt <= dt:
-                size = _heap_push(ht, hi, hj, hci, hcj, size, t_now + tt, i, pp, 0, 0)
+                ht, hp, size = _heap_push(ht, hp, size, t_now + tt, i, pp, 0, 0)
     ncoll = 0
     code = 0
     while size > 0:
         tmin = ht[0]
-        i = hi[0]
-        j = hj[0]
-        ci = hci[0]
-        cj = hcj[0]
-        size = _heap_pop(ht, hi, hj, hci, hcj, size)
+        i = hp[0, 0]
+        j = hp[0, 1]
+        ci = hp[0, 2]
+        cj = hp[0, 3]
+        size = _heap_pop(ht, hp, size)
         if ci != cnt[i]:
             continue  # i collided since; its newer prediction is in the heap
         if j >= 0 and cj != cnt[j]:
             # the partner changed course: predict i's next event anew from the current time
             tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
             if t_now + tt <= dt:
-                if size + 1 >= cap:
-                    cap *= 2
-                    ht, hi, hj, hci, hcj = _heap_grow(ht, hi, hj, hci, hcj, cap)
-                size = _heap_push(ht, hi, hj, hci, hcj, size, t_now + tt, i, pp, cnt[i], cnt[pp] if pp >= 0 else 0)
+                ht, hp, size = _heap_push(ht, hp, size, t_now + tt, i, pp, cnt[i], cnt[pp] if pp >= 0 else 0)
             continue
         if ncoll >= max_collisions:
             code = 2
@@ -388,10 +373,7 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
             if p >= 0 and not fixed[p]:
                 tt, pp = _next_event(p, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
                 if t_now + tt <= dt:
-                    if size + 1 >= cap:
-                        cap *= 2
-                        ht, hi, hj, hci, hcj = _heap_grow(ht, hi, hj, hci, hcj, cap)
-                    size = _heap_push(ht, hi, hj, hci, hcj, size, t_now + tt, p, pp, cnt[p], cnt[pp] if pp >= 0 else 0)
+                    ht, hp, size = _heap_push(ht, hp, size, t_now + tt, p, pp, cnt[p], cnt[pp] if pp >= 0 else 0)
     if code == 0:
         t_now = dt
     for k in range(n):  # synchronise every clock to the time reached
