@@ -105,10 +105,6 @@ class Fluid:
                          f"in {bad} cells" if peak > umax else f"non-positive density in {bad} cells")
             raise InstabilityError(self.time, cause)
 
-    @property
-    def nbytes(self) -> int:
-        return self.h.nbytes + self.h_next.nbytes
-
 
 def from_scene(scene: dict, force_field: bool = False, backend: str = "cpu") -> Fluid:
     d = scene["domain"]

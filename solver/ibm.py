@@ -132,16 +132,6 @@ def spread_w(F, dV, i0, wts, field):
                     field[2, k, jj, ii] += d * f2
 
 
-def interpolate(u, X, kind, out):
-    i0, wts = support_weights(X, kind)
-    interpolate_w(u, i0, wts, out)
-
-
-def spread(F, X, dV, kind, field):
-    i0, wts = support_weights(X, kind)
-    spread_w(F, dV, i0, wts, field)
-
-
 class SphereBoundary:
     """Surface points of a set of equal spheres and the direct-forcing step on a Fluid."""
 

@@ -13,9 +13,6 @@ class CpuBackend:
     def empty(self, shape, dtype):
         return np.empty(shape, dtype=dtype)
 
-    def to_host(self, a):
-        return a
-
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):
         from .codegen import stream_collide_kernel
 
