@@ -1,0 +1,314 @@
+"""numba kernels of the immersed boundary (orchestration and the method: solver/ibm.py).
+
+Lattice node (i, j, k) has its centre at (i + 1/2, j + 1/2, k + 1/2); x and y are periodic; z is
+periodic or bounded by walls, in which case nodes beyond the walls are not part of a kernel's
+support (it is truncated there).
+
+Work is restricted to the nodes the surface points can reach: a byte mask marks the supports,
+the fluid velocity u* is computed at the marked nodes only (pulling the 19 populations of each
+node, as the stream of the next step will), and the force field is cleared at the nodes the
+previous step marked, not everywhere. Spreading runs in parallel over fixed chunks of z-planes:
+points are bucketed by the first plane of their support, each chunk visits the buckets that
+can reach its planes and writes only its own planes, so no two threads add to the same node and
+the sums are taken in an order that depends on the grid alone (runs are bit-reproducible
+whatever the thread count).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .cpu import _gather_row
+from ..lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
+
+CX = _CX.copy()
+CY = _CY.copy()
+CZ = _CZ.copy()
+OPP = _OPP.copy()
+W = _W.copy()
+# z-planes per spreading chunk: fixed, so the summation order does not depend on the threads
+CHUNK_PLANES = 6
+
+
+@njit(cache=True, inline="always")
+def delta1(r, kind):
+    """1-D regularized delta: kind 0 the 3-point kernel of Roma, Peskin & Berger (1999),
+    kind 1 Peskin's (2002) 4-point kernel."""
+    r = abs(r)
+    if kind == 0:
+        if r <= 0.5:
+            return (1.0 + math.sqrt(1.0 - 3.0 * r * r)) / 3.0
+        if r <= 1.5:
+            return (5.0 - 3.0 * r - math.sqrt(max(0.0, 1.0 - 3.0 * (1.0 - r) ** 2))) / 6.0
+        return 0.0
+    if r <= 1.0:
+        return (3.0 - 2.0 * r + math.sqrt(1.0 + 4.0 * r - 4.0 * r * r)) / 8.0
+    if r <= 2.0:
+        return (5.0 - 2.0 * r - math.sqrt(max(0.0, -7.0 + 12.0 * r - 4.0 * r * r))) / 8.0
+    return 0.0
+
+
+@njit(cache=True, parallel=True)
+def surface_state(xc, vc, wc, normals, radius, X, Us):
+    """Positions X and rigid-body velocities Us = u_p + w_p x (X - x_p) of all surface points,
+    sphere-major (the points of sphere s are s*N ... s*N + N - 1)."""
+    n = normals.shape[0]
+    for s in prange(xc.shape[0]):
+        for p in range(n):
+            L = s * n + p
+            r0 = radius * normals[p, 0]
+            r1 = radius * normals[p, 1]
+            r2 = radius * normals[p, 2]
+            X[L, 0] = xc[s, 0] + r0
+            X[L, 1] = xc[s, 1] + r1
+            X[L, 2] = xc[s, 2] + r2
+            Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
+            Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
+            Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
+
+
+@njit(cache=True, parallel=True)
+def support_weights(X, kind, i0, wts):
+    """First node index (N, 3) and 1-D kernel weights (N, 3, m) of each point's support,
+    m = 3 (Roma) or 4 (Peskin). The tensor product of the three 1-D weights is the 3-D kernel,
+    so 3m delta evaluations serve the m^3 nodes."""
+    m = wts.shape[2]
+    hw = 0.5 * m
+    for L in prange(X.shape[0]):
+        for d in range(3):
+            c = X[L, d] - 0.5
+            first = int(math.ceil(c - hw))
+            i0[L, d] = first
+            for k in range(m):
+                wts[L, d, k] = delta1(first + k - c, kind)
+
+
+@njit(cache=True, inline="always")
+def _plane(k, nz, z_periodic):
+    """Plane index of support plane k, or -1 beyond a wall."""
+    if z_periodic:
+        return k % nz
+    if k < 0 or k >= nz:
+        return -1
+    return k
+
+
+@njit(cache=True)
+def bucket_by_plane(i0, m, nz, z_periodic, order, starts):
+    """Counting sort of the points by the first z-plane of their support: the points of bucket
+    b are order[starts[b]:starts[b+1]], b = i0z mod nz (periodic) or i0z + m - 1 (walls)."""
+    nb = starts.shape[0] - 1
+    starts[:] = 0
+    for L in range(i0.shape[0]):
+        b = i0[L, 2] % nz if z_periodic else min(max(i0[L, 2] + m - 1, 0), nb - 1)
+        starts[b + 1] += 1
+    for b in range(nb):
+        starts[b + 1] += starts[b]
+    fill = starts[:-1].copy()
+    for L in range(i0.shape[0]):
+        b = i0[L, 2] % nz if z_periodic else min(max(i0[L, 2] + m - 1, 0), nb - 1)
+        order[fill[b]] = L
+        fill[b] += 1
+
+
+@njit(cache=True, parallel=True)
+def clear_marked(mask, field):
+    """field = 0 and mask = 0 wherever mask is set (the previous step's supports)."""
+    nz, ny, nx = mask.shape
+    for k in prange(nz):
+        for j in range(ny):
+            for i in range(nx):
+                if mask[k, j, i]:
+                    mask[k, j, i] = 0
+                    field[0, k, j, i] = 0.0
+                    field[1, k, j, i] = 0.0
+                    field[2, k, j, i] = 0.0
+
+
+@njit(cache=True, parallel=True)
+def mark_supports(i0, m, z_periodic, mask):
+    """mask = 1 on every node of every support (concurrent stores all write 1: benign)."""
+    nz, ny, nx = mask.shape
+    for L in prange(i0.shape[0]):
+        ii = np.empty(4, dtype=np.int64)
+        jj = np.empty(4, dtype=np.int64)
+        _wrapped(i0[L, 0], m, nx, ii)
+        _wrapped(i0[L, 1], m, ny, jj)
+        for a in range(m):
+            k = _plane(i0[L, 2] + a, nz, z_periodic)
+            if k < 0:
+                continue
+            for b in range(m):
+                for c in range(m):
+                    mask[k, jj[b], ii[c]] = 1
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def velocity_at_marked(h, mask, z_periodic, uwall, g, u_out):
+    """u* = (sum_q c_q f_q + g/2) / rho at the marked nodes, from the populations the next
+    stream will deliver there (the row gather of the stream-collide, with halfway bounce-back
+    and Ladd's moving-wall term; h stores f - w). The boundary force is not included: u* is the
+    velocity the direct forcing corrects. Each row is computed between its first and last
+    marked node, in vectorizable loops; rows without a mark are skipped."""
+    nq, nz, ny, nx = h.shape
+    for k in prange(nz):
+        buf = np.empty((nq, nx), dtype=h.dtype)
+        acc = np.empty((4, nx))
+        for j in range(ny):
+            lo = nx
+            hi = -1
+            for i in range(nx):
+                if mask[k, j, i]:
+                    lo = min(lo, i)
+                    hi = i
+            if hi < 0:
+                continue
+            _gather_row(h, k, j, buf, z_periodic, uwall)
+            for i in range(lo, hi + 1):
+                acc[0, i] = 0.0
+                acc[1, i] = 0.0
+                acc[2, i] = 0.0
+                acc[3, i] = 0.0
+            for q in range(nq):
+                cx = float(CX[q])
+                cy = float(CY[q])
+                cz = float(CZ[q])
+                b = buf[q]
+                for i in range(lo, hi + 1):
+                    f = b[i]
+                    acc[0, i] += f
+                    acc[1, i] += cx * f
+                    acc[2, i] += cy * f
+                    acc[3, i] += cz * f
+            for i in range(lo, hi + 1):
+                inv = 1.0 / (1.0 + acc[0, i])
+                u_out[0, k, j, i] = (acc[1, i] + 0.5 * g[0]) * inv
+                u_out[1, k, j, i] = (acc[2, i] + 0.5 * g[1]) * inv
+                u_out[2, k, j, i] = (acc[3, i] + 0.5 * g[2]) * inv
+
+
+@njit(cache=True, inline="always")
+def _wrapped(first, m, n, out):
+    """out[c] = (first + c) mod n for c < m, without a division per node."""
+    v = first % n
+    for c in range(m):
+        out[c] = v
+        v += 1
+        if v == n:
+            v = 0
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def interpolate(u, i0, wts, z_periodic, out):
+    """out[L] = sum over the support of u(x) delta(x - X_L)."""
+    nz, ny, nx = u.shape[1], u.shape[2], u.shape[3]
+    m = wts.shape[2]
+    for L in prange(i0.shape[0]):
+        ii = np.empty(4, dtype=np.int64)
+        jj = np.empty(4, dtype=np.int64)
+        _wrapped(i0[L, 0], m, nx, ii)
+        _wrapped(i0[L, 1], m, ny, jj)
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        for a in range(m):
+            k = _plane(i0[L, 2] + a, nz, z_periodic)
+            if k < 0:
+                continue
+            for b in range(m):
+                j = jj[b]
+                wzy = wts[L, 2, a] * wts[L, 1, b]
+                for c in range(m):
+                    i = ii[c]
+                    d = wzy * wts[L, 0, c]
+                    s0 += d * u[0, k, j, i]
+                    s1 += d * u[1, k, j, i]
+                    s2 += d * u[2, k, j, i]
+        out[L, 0] = s0
+        out[L, 1] = s1
+        out[L, 2] = s2
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def spread(F, dV, i0, wts, z_periodic, order, starts, field):
+    """field(x) += sum_L F_L dV delta(x - X_L), in parallel over chunks of CHUNK_PLANES planes
+    (see the module docstring for why this is race-free and reproducible)."""
+    nz, ny, nx = field.shape[1], field.shape[2], field.shape[3]
+    m = wts.shape[2]
+    nchunks = (nz + CHUNK_PLANES - 1) // CHUNK_PLANES
+    for ch in prange(nchunks):
+        ii = np.empty(4, dtype=np.int64)
+        jj = np.empty(4, dtype=np.int64)
+        z0 = ch * CHUNK_PLANES
+        z1 = min(nz, z0 + CHUNK_PLANES)
+        lo = z0 - m + 1
+        if z_periodic and z1 - lo > nz:
+            lo = z1 - nz
+        for kk in range(lo, z1):
+            bk = kk % nz if z_periodic else kk + m - 1
+            for p in range(starts[bk], starts[bk + 1]):
+                L = order[p]
+                f0 = F[L, 0] * dV
+                f1 = F[L, 1] * dV
+                f2 = F[L, 2] * dV
+                _wrapped(i0[L, 0], m, nx, ii)
+                _wrapped(i0[L, 1], m, ny, jj)
+                for a in range(m):
+                    k = _plane(i0[L, 2] + a, nz, z_periodic)
+                    if k < z0 or k >= z1:
+                        continue
+                    for b in range(m):
+                        j = jj[b]
+                        wzy = wts[L, 2, a] * wts[L, 1, b]
+                        for c in range(m):
+                            i = ii[c]
+                            d = wzy * wts[L, 0, c]
+                            field[0, k, j, i] += d * f0
+                            field[1, k, j, i] += d * f1
+                            field[2, k, j, i] += d * f2
+
+
+@njit(cache=True, parallel=True)
+def correction(Us, Ustar, Uf, half_inv_rho, two_rho, FL, dF):
+    """One direct-forcing correction: U = u* + f/(2 rho) interpolated, dF = 2 rho (Us - U),
+    FL += dF; returns the largest |Us - U| component before this correction."""
+    res = np.zeros(Us.shape[0])
+    for L in prange(Us.shape[0]):
+        r = 0.0
+        for d in range(3):
+            e = Us[L, d] - (Ustar[L, d] + half_inv_rho * Uf[L, d])
+            dF[L, d] = two_rho * e
+            FL[L, d] += two_rho * e
+            r = max(r, abs(e))
+        res[L] = r
+    return res.max()
+
+
+@njit(cache=True, parallel=True)
+def sphere_totals(FL, dV, normals, radius, F, T):
+    """Force and torque on each sphere: minus the sum of what its points spread."""
+    n = normals.shape[0]
+    for s in prange(F.shape[0]):
+        f0 = f1 = f2 = t0 = t1 = t2 = 0.0
+        for p in range(n):
+            L = s * n + p
+            g0 = FL[L, 0] * dV
+            g1 = FL[L, 1] * dV
+            g2 = FL[L, 2] * dV
+            r0 = radius * normals[p, 0]
+            r1 = radius * normals[p, 1]
+            r2 = radius * normals[p, 2]
+            f0 += g0
+            f1 += g1
+            f2 += g2
+            t0 += r1 * g2 - r2 * g1
+            t1 += r2 * g0 - r0 * g2
+            t2 += r0 * g1 - r1 * g0
+        F[s, 0] = -f0
+        F[s, 1] = -f1
+        F[s, 2] = -f2
+        T[s, 0] = -t0
+        T[s, 1] = -t1
+        T[s, 2] = -t2
