@@ -66,40 +66,45 @@ def load_table(path: Path = TABLE) -> list[dict]:
 
 def add_entry(entry: dict, command: str, path: Path = TABLE) -> None:
     entries = [e for e in load_table(path)
-               if not (e["kernel"] == entry["kernel"] and e["dtype"] == entry["dtype"]
-                       and e["nu"] == entry["nu"] and e["a_g"] == entry["a_g"])]
+               if not all(e[k] == entry[k] for k in ("kernel", "dtype", "nu", "a_g", "iterations", "spacing"))]
     entries.append({**{k: entry[k] for k in ("kernel", "dtype", "nu", "a_g", "a", "L", "iterations", "spacing",
                                               "steps", "residual_over_U")}, "command": command})
-    entries.sort(key=lambda e: (e["kernel"], e["dtype"], e["nu"], e["a_g"]))
+    entries.sort(key=lambda e: (e["kernel"], e["dtype"], e["nu"], e["iterations"], e["spacing"], e["a_g"]))
     text = ("# Hydrodynamic radius a for input radius a_g (solver/calibration.py); made by the\n"
             "# command stored with each entry. Lattice units.\n")
     Path(path).write_text(text + yaml.safe_dump({"entries": entries}, sort_keys=False))
 
 
-def a_g_for(a, nu, kernel="roma3", dtype="float64", path: Path = TABLE) -> float:
+def a_g_for(a, nu, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, path: Path = TABLE) -> float:
     """Input radius that gives hydrodynamic radius a, interpolated linearly in the table between
-    entries with the same kernel, dtype and nu; never extrapolated."""
+    entries with the same kernel, dtype, nu, forcing iterations and point spacing; never
+    extrapolated."""
     rows = sorted((e["a"], e["a_g"]) for e in load_table(path)
-                  if e["kernel"] == kernel and e["dtype"] == dtype and math.isclose(e["nu"], nu))
+                  if e["kernel"] == kernel and e["dtype"] == dtype and math.isclose(e["nu"], nu)
+                  and e["iterations"] == iterations and math.isclose(e["spacing"], spacing))
     cmd = f"python -m solver calibrate --a {a} --nu {nu} --kernel {kernel} --dtype {dtype}"
+    if (iterations, spacing) != (3, 0.7):
+        cmd += f" --iterations {iterations} --spacing {spacing}"
+    what = f"nu = {nu}, kernel {kernel}, {dtype}, {iterations} iterations, spacing {spacing}"
     if not rows:
-        raise SceneError(f"no hydrodynamic-radius calibration for nu = {nu}, kernel {kernel}, {dtype}; make it with: {cmd}")
+        raise SceneError(f"no hydrodynamic-radius calibration for {what}; make it with: {cmd}")
     ha = np.array([r[0] for r in rows])
     ag = np.array([r[1] for r in rows])
     if not (ha[0] - 1e-6 <= a <= ha[-1] + 1e-6):
-        raise SceneError(f"hydrodynamic radius a = {a} is outside the calibration table for nu = {nu}, kernel "
-                         f"{kernel}, {dtype} (calibrated: {', '.join(f'{v:.3f}' for v in ha)}); make it with: {cmd}")
+        raise SceneError(f"hydrodynamic radius a = {a} is outside the calibration table for {what} "
+                         f"(calibrated: {', '.join(f'{v:.3f}' for v in ha)}); make it with: {cmd}")
     return float(np.interp(a, ha, ag))
 
 
-def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=2e-3, log=print):
+def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=2e-3, log=print,
+              iterations=3, spacing=0.7):
     """Find a_g whose hydrodynamic radius is a (secant iterations on a - a_g), in a box of side
     ~box_over_a * a; returns the final measurement."""
     L = int(round(box_over_a * a))
     a_g = a - 0.4  # Ladd: a - a_g is typically half a lattice spacing or less
     prev = None
     for _ in range(6):
-        m = measure(a_g, L, nu, kernel, dtype)
+        m = measure(a_g, L, nu, kernel, dtype, iterations=iterations, spacing=spacing)
         log(f"a_g = {a_g:.4f}: a = {m['a']:.4f} (L = {L}, {m['steps']} steps, {m['wall_time_s']:.1f} s)")
         if abs(m["a"] - a) < tol:
             return m

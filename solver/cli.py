@@ -36,6 +36,8 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("--kernel", default="roma3", choices=["roma3", "peskin4"])
     k.add_argument("--dtype", default="float64", choices=["float64", "float32"])
     k.add_argument("--box", type=float, default=4.0, help="box side in units of a (default 4)")
+    k.add_argument("--iterations", type=int, default=3, help="direct-forcing iterations per step (default 3)")
+    k.add_argument("--spacing", type=float, default=0.7, help="surface-point spacing (default 0.7)")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     return p
@@ -103,9 +105,12 @@ def cmd_bed(args) -> int:
 def cmd_calibrate(args) -> int:
     from .calibration import add_entry, calibrate
 
-    m = calibrate(args.a, args.nu, args.kernel, args.dtype, args.box)
+    m = calibrate(args.a, args.nu, args.kernel, args.dtype, args.box, iterations=args.iterations,
+                  spacing=args.spacing)
     cmd = (f"python -m solver calibrate --a {args.a} --nu {args.nu} --kernel {args.kernel} "
            f"--dtype {args.dtype} --box {args.box}")
+    if (args.iterations, args.spacing) != (3, 0.7):
+        cmd += f" --iterations {args.iterations} --spacing {args.spacing}"
     add_entry(m, cmd)
     print(f"a = {m['a']:.4f} for a_g = {m['a_g']:.4f} (a - a_g = {m['a'] - m['a_g']:.4f}); "
           f"no-slip residual {100 * m['residual_over_U']:.2f}% of U; written to config/calibration.yaml")

@@ -137,6 +137,13 @@ def initial_fields(scene: dict):
         u[2] = (-U * np.cos(k * X) * np.sin(k * Z))[:, None, :]
         p = U * U / 4 * (np.cos(2 * k * X) + np.cos(2 * k * Z))
         rho[:] = (1.0 + p / units.CS2)[:, None, :]
+    elif init["kind"] == "shear":
+        # linear profile between the wall velocities (walls at z = 0 and z = nz)
+        ub = np.array(scene["walls"]["bottom"]["velocity"])
+        ut = np.array(scene["walls"]["top"]["velocity"])
+        s = (np.arange(nz) + 0.5) / nz
+        for d in range(2):
+            u[d] = (ub[d] + (ut[d] - ub[d]) * s)[:, None, None]
     elif init["kind"] == "random":
         rng = np.random.default_rng(init["seed"])
         rho += init["amplitude"] * (rng.random((nz, ny, nx)) - 0.5)

@@ -93,6 +93,44 @@ class SphereBoundary:
             fluid.field[:] = 0.0
             self._grid = grid
 
+    def constraint_inertia(self, rho=1.0):
+        """Mass m_s and moment of inertia I_s with which the forcing resists a change of the
+        surface velocity: the force (torque) on a sphere in fluid at rest moving at unit
+        velocity (angular velocity) is -m_s (-I_s). The forcing drives the fluid near the
+        surface to the new surface velocity within one step, so the next step's force carries
+        the reaction -m_s du_p; solver/particles.py treats that part implicitly (virtual mass).
+        Computed once, on one sphere in a periodic box at rest, with this boundary's points,
+        kernel and iterations."""
+        n = int(math.ceil(2 * self.a_g + 2 * self.m + 4))
+        N = len(self.normals)
+        x = np.full((1, 3), n / 2.0 + 0.237)  # off the lattice symmetry points
+        X = np.empty((N, 3))
+        Us = np.empty((N, 3))
+        i0 = np.empty((N, 3), dtype=np.int64)
+        wts = np.empty((N, 3, self.m))
+        order = np.empty(N, dtype=np.int64)
+        starts = np.empty(n + 1, dtype=np.int64)
+        out = []
+        for v, w in (((1.0, 0.0, 0.0), (0.0, 0.0, 0.0)), ((0.0, 0.0, 0.0), (0.0, 1.0, 0.0))):
+            K.surface_state(x, np.array([v]), np.array([w]), self.normals, self.a_g, X, Us)
+            K.support_weights(X, self.kind, i0, wts)
+            K.bucket_by_plane(i0, self.m, n, True, order, starts)
+            field = np.zeros((3, n, n, n))
+            zero = np.zeros((N, 3))
+            Uf = np.zeros((N, 3))
+            FL = np.zeros((N, 3))
+            dF = np.empty((N, 3))
+            for it in range(self.iterations):
+                K.correction(Us, zero, Uf, 0.5 / rho, 2.0 * rho, FL, dF)
+                K.spread(dF, self.dV, i0, wts, True, order, starts, field)
+                if it < self.iterations - 1:
+                    K.interpolate(field, i0, wts, True, Uf)
+            F = np.empty((1, 3))
+            T = np.empty((1, 3))
+            K.sphere_totals(FL, self.dV, self.normals, self.a_g, F, T)
+            out.append(-F[0, 0] if v[0] else -T[0, 1])
+        return out[0], out[1]
+
     def force(self, fluid, x, v, w, rho=1.0, residual=True):
         """Fill fluid.field with the boundary force for the next stream-collide; return the
         hydrodynamic force and torque (n, 3) on the spheres (minus what was spread) and the

@@ -68,17 +68,32 @@ def parse_override(text: str) -> tuple[str, Any]:
 
 
 def apply_overrides(scene: dict, overrides: list[str] | None) -> dict:
+    """Set dotted keys; a numeric part indexes a list (particles.spheres.0.position=[1, 2, 3])."""
     scene = copy.deepcopy(scene)
     for text in overrides or []:
         key, value = parse_override(text)
         node = scene
         parts = key.split(".")
-        for i, part in enumerate(parts[:-1]):
-            child = node.setdefault(part, {})
-            if not isinstance(child, dict):
-                raise SceneError(f"--set {key}: '{'.'.join(parts[: i + 1])}' is not a section")
-            node = child
-        node[parts[-1]] = value
+        for i, part in enumerate(parts):
+            last = i == len(parts) - 1
+            where = ".".join(parts[: i + 1])
+            if isinstance(node, list):
+                if not (part.isdigit() and int(part) < len(node)):
+                    raise SceneError(f"--set {key}: '{'.'.join(parts[:i])}' is a list of {len(node)}; "
+                                     f"'{part}' is not an index of it")
+                if last:
+                    node[int(part)] = value
+                else:
+                    node = node[int(part)]
+                continue
+            if not isinstance(node, dict):
+                raise SceneError(f"--set {key}: '{'.'.join(parts[:i])}' is not a section")
+            if last:
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+                if not isinstance(node, (dict, list)):
+                    raise SceneError(f"--set {key}: '{where}' is not a section")
     return scene
 
 
@@ -129,6 +144,10 @@ def fill_defaults(instance: dict, schema: dict) -> dict:
             instance[key] = copy.deepcopy(sub["default"])
         if isinstance(instance.get(key), dict) and sub.get("type") == "object":
             fill_defaults(instance[key], sub)
+        if isinstance(instance.get(key), list) and sub.get("items", {}).get("type") == "object":
+            for item in instance[key]:
+                if isinstance(item, dict):
+                    fill_defaults(item, sub["items"])
     return instance
 
 
@@ -192,6 +211,9 @@ def expected_speed(scene: dict) -> tuple[float, str]:
             cands.append((gpar * scene["run"]["steps"], "free acceleration g t of a periodic box"))
     if not walls and abs(g[2]) > 0:
         cands.append((abs(g[2]) * scene["run"]["steps"], "free acceleration g t of a periodic box"))
+    from .particles import expected_speed as sphere_speed
+
+    cands.append(sphere_speed(scene))
     return max(cands, key=lambda c: c[0])
 
 
@@ -201,6 +223,8 @@ def scene_info(scene: dict) -> SceneInfo:
     tau, tau_m, magic = _relaxation(scene)
     speed, source = expected_speed(scene)
     nbytes = BYTES_PER_CELL[scene["fluid"]["dtype"]] * cells + 4 * 8 * cells  # 2 lattices + moments
+    if scene.get("particles"):
+        nbytes += (3 + 3) * 8 * cells + cells  # force field, u* at the supports, support mask
     return SceneInfo(cells, scene["run"]["steps"], tau, tau_m, magic, units.mach(speed), source, nbytes)
 
 
@@ -230,6 +254,11 @@ def physics_problems(scene: dict) -> list[str]:
             problems.append(f"'initial.kind' = taylor_green needs nx == nz, got {d['nx']} and {d['nz']}")
     if init["kind"] == "random" and not init["amplitude"] < 0.5:
         problems.append(f"'initial.amplitude' = {init['amplitude']} for random density noise; allowed: < 0.5")
+    if init["kind"] == "shear" and scene["boundaries"]["z"] != "walls":
+        problems.append("'initial.kind' = shear needs 'boundaries.z' = walls (the profile runs between them)")
+    from .particles import scene_problems
+
+    problems.extend(scene_problems(scene))
     avail = _available_memory()
     if avail and info.memory_bytes > 0.8 * avail:
         problems.append(

@@ -82,9 +82,9 @@ properties:
     default: {}
     properties:
       kind:
-        enum: [rest, taylor_green, random]
+        enum: [rest, taylor_green, random, shear]
         default: rest
-        description: "rest: rho = 1, u = 0; taylor_green: the 2-D vortex in the x-z plane; random: density noise (for conservation tests)"
+        description: "rest: rho = 1, u = 0; taylor_green: the 2-D vortex in the x-z plane; random: density noise (for conservation tests); shear: the linear profile between the walls' velocities"
       amplitude:
         type: number
         minimum: 0
@@ -111,6 +111,72 @@ properties:
         type: boolean
         default: false
         description: also store the final density and velocity fields
+  particles:
+    type: object
+    additionalProperties: false
+    required: [radius, spheres]
+    description: >
+      rigid spheres coupled to the fluid by the immersed boundary (solver/ibm.py). A scene
+      without this section has no spheres and allocates nothing for them.
+    properties:
+      radius:
+        type: number
+        exclusiveMinimum: 0
+        description: hydrodynamic radius a; the input radius a_g comes from config/calibration.yaml
+      density_ratio:
+        type: number
+        exclusiveMinimum: 0
+        default: 4.0
+        description: rho_p / rho of the free spheres; free spheres need > limits.density_ratio_min
+      gravity:
+        type: array
+        items: {type: number}
+        minItems: 3
+        maxItems: 3
+        default: [0.0, 0.0, 0.0]
+        description: gravitational acceleration g; a free sphere feels its net weight (rho_p - rho) V g
+      balance_weight:
+        type: boolean
+        default: false
+        description: >
+          apply to the fluid the uniform body force that balances the spheres' net weight (the
+          mean pressure gradient a fully periodic box needs, or it accelerates as a whole)
+      ibm:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          kernel:
+            enum: [roma3, peskin4]
+            default: roma3
+            description: regularized delta kernel (3-point Roma et al. 1999, 4-point Peskin 2002)
+          spacing:
+            type: number
+            minimum: 0.3
+            maximum: 1.5
+            default: 0.7
+            description: surface-point spacing in lattice spacings (the paper uses 0.7)
+          iterations:
+            type: integer
+            minimum: 1
+            maximum: 20
+            default: 3
+            description: direct-forcing iterations per step (the calibration table is made with 3)
+      spheres:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          additionalProperties: false
+          required: [position]
+          properties:
+            kind:
+              enum: [free, fixed, prescribed]
+              default: free
+              description: "free: Newton-Euler under fluid force, torque and net weight; fixed: at rest; prescribed: moves with the given velocities"
+            position: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: centre (x, y, z)}
+            velocity: {type: array, items: {type: number}, minItems: 3, maxItems: 3, default: [0.0, 0.0, 0.0]}
+            angular_velocity: {type: array, items: {type: number}, minItems: 3, maxItems: 3, default: [0.0, 0.0, 0.0]}
   limits:
     type: object
     additionalProperties: false
@@ -133,6 +199,13 @@ properties:
         exclusiveMinimum: 0.5
         default: 0.505
         description: smallest relaxation time accepted (tau -> 1/2 is unstable)
+      density_ratio_min:
+        type: number
+        minimum: 1.0
+        default: 1.2
+        description: >
+          smallest rho_p / rho accepted for free spheres (the explicit coupling with the rigid-body
+          internal-fluid term is unstable near 1; Uhlmann 2005)
       check_interval:
         type: integer
         minimum: 1

@@ -80,3 +80,35 @@ def test_scene_info():
 def test_exponent_floats_are_numbers():
     assert parse_override("fluid.nu=3e-5") == ("fluid.nu", 3e-5)
     assert parse_override("x=1E3") == ("x", 1000.0)
+
+
+def test_spheres_through_walls_or_each_other_are_refused():
+    """A fixed sphere may touch the bottom wall (z = a) but not cross it; spheres may touch
+    but not overlap (their centres at least 2a apart)."""
+    assert load_scene("sphere_wall_shear")["particles"]["spheres"][0]["position"][2] == 4.0
+    msg = refused("particles.spheres.0.position=[20.0, 20.0, 3.9]", base="sphere_wall_shear")
+    assert "'particles.spheres[0].position' z = 3.9 puts the sphere through a wall" in msg and "4 <= z <= 36" in msg
+    two = "particles.spheres=[{position: [10.0, 10.0, 10.0]}, {position: [17.9, 10.0, 10.0]}]"
+    assert "overlap" in refused(two, base="sphere_shear")
+    load_scene("sphere_shear", [two.replace("17.9", "18.0")])
+    # across the periodic boundary too
+    assert "overlap" in refused("particles.spheres=[{position: [1.0, 10.0, 10.0]}, {position: [38.0, 10.0, 10.0]}]",
+                                base="sphere_shear")
+
+
+def test_light_free_spheres_and_missing_calibration_are_refused():
+    msg = refused("particles.density_ratio=1.1", base="sphere_shear")
+    assert "'particles.density_ratio' = 1.1" in msg and "limits.density_ratio_min = 1.2" in msg
+    msg = refused("fluid.nu=0.05", base="sphere_shear")
+    assert "'particles.radius'" in msg and "python -m solver calibrate --a 4.0 --nu 0.05" in msg
+    msg = refused("particles.ibm.iterations=2", base="sphere_shear")
+    assert "--iterations 2" in msg
+    assert "unknown key 'particles.spheres.0.mass'" in refused("particles.spheres.0.mass=1", base="sphere_shear")
+    assert "not an index" in refused("particles.spheres.3.kind=fixed", base="sphere_shear")
+
+
+def test_sphere_speeds_enter_the_mach_check():
+    info = scene_info(load_scene("sphere_settling"))
+    assert info.mach_source == "Stokes settling velocity of the free spheres"
+    msg = refused("particles.spheres.0.kind=prescribed", "particles.spheres.0.velocity=[0.6, 0, 0]", base="sphere_settling")
+    assert "surface speed of particles.spheres[0]" in msg

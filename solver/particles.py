@@ -1,0 +1,197 @@
+"""Sphere state and the Newton-Euler update of the free spheres (paper Sec. III, second paragraph).
+
+Every sphere has the hydrodynamic radius a. Kinds: fixed (at rest), prescribed (moves with
+constant given velocities), free (moved by the fluid, its net weight and, in a bed, lubrication
+and collisions).
+
+Equations of motion of a free sphere, with the immersed-boundary force F_ibm and torque T_ibm
+(minus what the surface points spread) and the rigid-body approximation of the fluid inside the
+sphere (Uhlmann 2005, Eq. (17); Kempe & Froehlich 2012): the fluid inside moves with the sphere,
+so the rate of change of its momentum, rho V du_p/dt, is part of the hydrodynamic force, and
+  (rho_p - rho) V du_p/dt = F_ibm + F_other + (rho_p - rho) V g,
+  (rho_p - rho) I' dw_p/dt = T_ibm,              I' = (2/5) a^2 (moment of inertia per mass),
+with V = 4/3 pi a^3. The effective mass m_e = (rho_p - rho) V makes the explicit coupling
+unstable as rho_p / rho -> 1, hence limits.density_ratio_min (1.2 after Uhlmann 2005).
+The forcing drives the fluid around the surface to the sphere's velocity within one step, so a
+change du_p of the sphere's velocity comes back in the next step's force as a reaction -m_s du_p
+(m_s, I_s: SphereBoundary.constraint_inertia, about 2-3 rho V and 3-5 rho I at a = 4-6 with
+three forcing iterations). Explicitly that feeds back with a factor of about -m_s / m_e per
+step, and the spin of a sphere at the paper's density ratio 4 (a = 4) oscillates with growing
+amplitude (x1.2 per step; tests/validation/test_sphere_motion.py).
+We use the virtual-mass scheme of Schwarz, Kempe & Froehlich (2015, J. Comput. Phys. 281,
+591): the same term is added on both sides, implicitly on the left and with the previous
+step's velocity change on the right,
+  (m_e + m_s) du(t+1) = dt [F_ibm(t) + m_e g] + m_s du(t),   du(t) = u(t) - u(t-1),
+(and likewise for w with I_s), which cancels the reaction, is stable for any density ratio
+the explicit scheme is not, and changes nothing at steady state. The sphere's momentum differs
+from the sum of the forces by m_s du(t) at any time, which vanishes when the motion is steady.
+
+Integration: symplectic (semi-implicit) Euler with the fluid time step, u(t+1) as above, then
+positions over the step with u(t+1), in straight lines (or event-driven with collisions,
+solver/collisions.py). The paper does not state its integrator; this one is first order,
+which matches the first-order coupling of the forcing to the fluid step.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+KINDS = {"fixed": 0, "prescribed": 1, "free": 2}
+
+
+class Spheres:
+    """Positions, velocities and kinds of equal spheres (arrays (n, 3); lattice units)."""
+
+    def __init__(self, a, x, v=None, w=None, kind=None, density_ratio=4.0, gravity=(0.0, 0.0, 0.0),
+                 box=None, z_periodic=False):
+        self.a = float(a)
+        self.x = np.array(x, dtype=np.float64).reshape(-1, 3)
+        n = len(self.x)
+        self.v = np.zeros((n, 3)) if v is None else np.array(v, dtype=np.float64).reshape(n, 3)
+        self.w = np.zeros((n, 3)) if w is None else np.array(w, dtype=np.float64).reshape(n, 3)
+        self.kind = (np.full(n, KINDS["free"], dtype=np.int8) if kind is None
+                     else np.array([KINDS[k] if isinstance(k, str) else k for k in kind], dtype=np.int8))
+        self.density_ratio = float(density_ratio)
+        self.g = np.asarray(gravity, dtype=np.float64)
+        self.box = None if box is None else tuple(float(b) for b in box)
+        self.z_periodic = bool(z_periodic)
+        self.free = self.kind == KINDS["free"]
+        self.moving = self.kind != KINDS["fixed"]
+        self.v[~self.moving] = 0.0
+        self.w[~self.moving] = 0.0
+        self.volume = 4.0 / 3.0 * math.pi * self.a**3
+        # effective (excess) mass and moment of inertia per unit fluid density: see the module
+        # docstring for why the fluid inside the sphere is taken off
+        self.m_eff = (self.density_ratio - 1.0) * self.volume
+        self.i_eff = 0.4 * self.a**2 * self.m_eff
+        self.m_virtual = 0.0
+        self.i_virtual = 0.0
+        self._v_last = self.v.copy()
+        self._w_last = self.w.copy()
+
+    def set_virtual_inertia(self, m_s: float, i_s: float):
+        """The forcing's constraint mass and moment of inertia (see the module docstring)."""
+        self.m_virtual = float(m_s)
+        self.i_virtual = float(i_s)
+
+    def __len__(self):
+        return len(self.x)
+
+    def net_weight(self) -> np.ndarray:
+        """Total net weight (rho_p - rho) V g of the free spheres (fluid density 1)."""
+        return self.m_eff * self.g * int(self.free.sum())
+
+    def accelerate(self, F, T, dt=1.0):
+        """Velocity update of the free spheres with the hydrodynamic force and torque F, T (per
+        sphere, from the forcing at the present velocities) and the net weight, with the
+        virtual-mass terms of the module docstring (u(t) - u(t-1) includes what collisions and
+        lubrication changed since the last forcing)."""
+        f = self.free
+        if not f.any():
+            return
+        dv = self.v[f] - self._v_last[f]
+        dw = self.w[f] - self._w_last[f]
+        self._v_last[f] = self.v[f]
+        self._w_last[f] = self.w[f]
+        m, i = self.m_virtual, self.i_virtual
+        self.v[f] += (dt * (F[f] + self.m_eff * self.g) + m * dv) / (self.m_eff + m)
+        self.w[f] += (dt * T[f] + i * dw) / (self.i_eff + i)
+
+    def move(self, dt=1.0):
+        """Straight-line motion of the moving spheres over dt (no collisions)."""
+        m = self.moving
+        self.x[m] += dt * self.v[m]
+        self.wrap()
+
+    def wrap(self):
+        """Centres back into the periodic box (x, y; z too when it is periodic)."""
+        if self.box is None:
+            return
+        for d in range(3 if self.z_periodic else 2):
+            self.x[:, d] %= self.box[d]
+
+    def kinetic_energy(self) -> float:
+        """Kinetic energy of the free spheres, (1/2) rho_p V u^2 + (1/2) rho_p I w^2 (rho = 1)."""
+        f = self.free
+        m = self.density_ratio * self.volume
+        return float(0.5 * m * (self.v[f] ** 2).sum() + 0.5 * 0.4 * m * self.a**2 * (self.w[f] ** 2).sum())
+
+
+def from_scene(scene: dict) -> Spheres:
+    p = scene["particles"]
+    d = scene["domain"]
+    sph = p["spheres"]
+    return Spheres(p["radius"], [s["position"] for s in sph], [s["velocity"] for s in sph],
+                   [s["angular_velocity"] for s in sph], [s["kind"] for s in sph], p["density_ratio"],
+                   p["gravity"], box=(d["nx"], d["ny"], d["nz"]),
+                   z_periodic=scene["boundaries"]["z"] == "periodic")
+
+
+def expected_speed(scene: dict) -> tuple[float, str]:
+    """Largest sphere-surface speed a scene implies: prescribed |u| + a |w|, and for free spheres
+    under gravity the Stokes settling velocity (2/9)(rho_p/rho - 1) g a^2 / nu."""
+    p = scene.get("particles")
+    if not p:
+        return 0.0, "no spheres"
+    a = p["radius"]
+    best = (0.0, "spheres at rest")
+    for i, s in enumerate(p["spheres"]):
+        if s["kind"] == "fixed":
+            continue
+        speed = float(np.linalg.norm(s["velocity"]) + a * np.linalg.norm(s["angular_velocity"]))
+        if speed > best[0]:
+            best = (speed, f"surface speed of particles.spheres[{i}]")
+    g = float(np.linalg.norm(p["gravity"]))
+    if g > 0 and any(s["kind"] == "free" for s in p["spheres"]):
+        us = 2.0 / 9.0 * (p["density_ratio"] - 1.0) * g * a * a / scene["fluid"]["nu"]
+        if us > best[0]:
+            best = (us, "Stokes settling velocity of the free spheres")
+    return best
+
+
+def scene_problems(scene: dict) -> list[str]:
+    """What makes a scene's spheres impossible: overlaps with each other or with the walls,
+    centres outside the domain, too light free spheres, a missing calibration entry."""
+    p = scene.get("particles")
+    if not p:
+        return []
+    from .calibration import a_g_for
+    from .errors import SceneError
+
+    problems = []
+    d = scene["domain"]
+    L = np.array([d["nx"], d["ny"], d["nz"]], dtype=float)
+    a = p["radius"]
+    walls = scene["boundaries"]["z"] == "walls"
+    x = np.array([s["position"] for s in p["spheres"]], dtype=float)
+    for i, xi in enumerate(x):
+        # periodic directions take any coordinate; between walls the sphere must fit
+        if walls and not (a - 1e-9 <= xi[2] <= L[2] - a + 1e-9):
+            problems.append(f"'particles.spheres[{i}].position' z = {xi[2]:g} puts the sphere through a wall; "
+                            f"allowed: {a:g} <= z <= {L[2] - a:g} (radius {a:g}, nz = {L[2]:g})")
+    if 2 * a >= min(L[0], L[1]) or (not walls and 2 * a >= L[2]):
+        problems.append(f"'particles.radius' = {a:g} does not fit the periodic box (diameter must be below the box side)")
+    n = len(x)
+    if 1 < n <= 5000:
+        r = x[:, None, :] - x[None, :, :]
+        per = [0, 1] + ([] if walls else [2])
+        for dim in per:
+            r[..., dim] -= L[dim] * np.round(r[..., dim] / L[dim])
+        dist = np.sqrt((r**2).sum(-1)) + np.eye(n) * 1e300
+        i, j = np.unravel_index(np.argmin(dist), dist.shape)
+        if dist[i, j] < 2 * a - 1e-9:
+            problems.append(f"'particles.spheres[{min(i, j)}]' and '[{max(i, j)}]' overlap: centre distance "
+                            f"{dist[i, j]:.4g} < 2a = {2 * a:g}")
+    kinds = [s["kind"] for s in p["spheres"]]
+    if "free" in kinds and p["density_ratio"] <= scene["limits"]["density_ratio_min"]:
+        problems.append(f"'particles.density_ratio' = {p['density_ratio']:g} with free spheres; allowed: > "
+                        f"limits.density_ratio_min = {scene['limits']['density_ratio_min']:g} (explicit coupling "
+                        f"is unstable for lighter spheres)")
+    ibm = p["ibm"]
+    try:
+        a_g_for(a, scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"], iterations=ibm["iterations"],
+                spacing=ibm["spacing"])
+    except SceneError as exc:
+        problems.extend(f"'particles.radius': {m}" for m in exc.problems)
+    return problems

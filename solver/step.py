@@ -1,0 +1,70 @@
+"""One time step, composed of the models the scene names and nothing else.
+
+Order (paper Sec. III): immersed-boundary forcing on the fluid from the spheres' present state
+(hydrodynamic force and torque on every sphere as its by-product), the fluid's stream-collide with
+that force, then the particle update (Newton-Euler of the free spheres; straight-line motion of
+the prescribed ones). A scene without spheres builds a plain fluid: no force field, no surface
+points, no sphere arrays, and its step is the fluid's step alone.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import fluid as fluid_mod
+
+
+class Step:
+    """The scene's state (fluid, spheres) and its time step."""
+
+    def __init__(self, scene: dict, backend: str = "cpu"):
+        self.scene = scene
+        p = scene.get("particles")
+        self.fluid = fluid_mod.from_scene(scene, force_field=bool(p), backend=backend)
+        self.fluid.initialize(*fluid_mod.initial_fields(scene))
+        self.spheres = None
+        self.ibm = None
+        self.residual = None
+        self.models = ["fluid"] + (["walls"] if scene["boundaries"]["z"] == "walls" else [])
+        if p:
+            from .calibration import a_g_for
+            from .ibm import SphereBoundary
+            from .particles import from_scene as spheres_from_scene
+
+            self.spheres = spheres_from_scene(scene)
+            ibm = p["ibm"]
+            a_g = a_g_for(p["radius"], scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"],
+                          iterations=ibm["iterations"], spacing=ibm["spacing"])
+            self.ibm = SphereBoundary(a_g, ibm["spacing"], ibm["kernel"], ibm["iterations"])
+            if self.spheres.free.any():
+                self.spheres.set_virtual_inertia(*self.ibm.constraint_inertia())
+            self.F = np.zeros_like(self.spheres.x)
+            self.T = np.zeros_like(self.spheres.x)
+            kinds = set(self.spheres.kind.tolist())
+            self.models += [m for k, m in ((0, "fixed spheres"), (1, "prescribed spheres"), (2, "free spheres"))
+                            if k in kinds]
+            if np.any(self.spheres.g != 0) and self.spheres.free.any():
+                self.models.append("gravity")
+            if p["balance_weight"]:
+                # the mean pressure gradient that carries the spheres' net weight: without it a
+                # fully periodic box accelerates as a whole
+                self.fluid.g = self.fluid.g - self.spheres.net_weight() / self.fluid.h[0].size
+                self.models.append("weight balance")
+
+    @property
+    def time(self) -> int:
+        return self.fluid.time
+
+    def __call__(self, n: int = 1, residual: bool = False):
+        """Advance n steps; with residual, keep the no-slip residual of the last one."""
+        if self.spheres is None:
+            self.fluid.step(n)
+            return
+        sp = self.spheres
+        for i in range(n):
+            want = residual and i == n - 1
+            self.F, self.T, res = self.ibm.force(self.fluid, sp.x, sp.v, sp.w, residual=want)
+            if want:
+                self.residual = res
+            self.fluid.step()
+            sp.accelerate(self.F, self.T)
+            sp.move()

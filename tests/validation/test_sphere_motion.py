@@ -1,0 +1,89 @@
+"""Free spheres coupled to the fluid (solver/particles.py, solver/step.py): rotation in shear,
+settling in a periodic array, and the virtual-mass treatment of the forcing's reaction."""
+import math
+
+import numpy as np
+import pytest
+
+from solver import analytic
+from tests.conftest import run_shipped
+
+
+def test_free_sphere_rotates_at_half_the_shear_rate():
+    """A torque-free sphere in simple shear rotates at gamma / 2 (validation.md, Stokes flow).
+    Scene sphere_shear: a = 4 midway between walls H = 10a apart moving at -+U; the tolerance 2%
+    is the issue's; the expected deficit from the walls and the periodic images 10a away is well
+    under 1% (measured: omega_y = 0.9965 gamma / 2 after 1500 steps = 9.4 a^2/nu), and by
+    symmetry the sphere stays put (measured drift 1e-7 of U per step)."""
+    ds = run_shipped("sphere_shear")
+    gamma = 0.02 / 40
+    wy = ds.angular_velocity.sel(component="y").values[:, 0]
+    assert abs(wy[-1] / (gamma / 2) - 1) < 0.02, wy[-1] / (gamma / 2)
+    # steady: the last 300 steps change it by < 0.1%
+    assert abs(wy[-1] - wy[-7]) < 1e-3 * gamma / 2
+    assert np.abs(ds.velocity.values[-1, 0]).max() < 1e-4 * 0.01
+    assert np.abs(ds.angular_velocity.sel(component=["x", "z"]).values[-1]).max() < 1e-3 * gamma
+
+
+def test_settling_sphere_reaches_the_array_drag_balance():
+    """A free sphere settling in a periodic box is a simple cubic array of settling spheres: at
+    steady state its velocity relative to the box-mean fluid velocity, U, satisfies
+    6 pi rho nu a U K(2a/L) = (rho_p - rho) V g with the Sangani-Acrivos K at the calibrated
+    radius (scene sphere_settling: a = 4, L = 6a, density ratio 4, Re_p = U a / nu = 0.09).
+    Tolerance 3% (the issue's): the calibration itself holds to 0.3% between boxes 4a and 8a,
+    the sphere moves ~6 lattice spacings so the lattice-position dependence of the drag averages
+    out, and the Oseen correction at Re_p 0.09 is below 1% (measured: 0.2% high)."""
+    ds = run_shipped("sphere_settling")
+    a, L, nu, ratio, g = 4.0, 24, 0.1, 4.0, 4.0e-5
+    weight = (ratio - 1) * 4 / 3 * math.pi * a**3 * g
+    U_pred = weight / (6 * math.pi * nu * a * float(analytic.sangani_acrivos_K(2 * a / L)))
+    vz = ds.velocity.sel(component="z").values[:, 0]
+    u_fluid = ds.fluid_momentum.sel(component="z").values / L**3  # rho = 1 to O(Ma^2)
+    U = -(vz - u_fluid)
+    assert abs(U[-10:].mean() / U_pred - 1) < 0.03, U[-10:].mean() / U_pred
+    # steady, and the drag carries the weight (force balance, 0.5%)
+    assert abs(U[-1] - U[-10]) < 2e-3 * U_pred
+    assert ds.force.sel(component="z").values[-1, 0] == pytest.approx(weight, rel=5e-3)
+
+
+def test_virtual_mass_scheme_keeps_the_rotation_stable():
+    """With three forcing iterations the forcing resists a change of the surface velocity with
+    a moment of inertia I_s (0.88 of the sphere's excess inertia at a = 4 and density ratio 4);
+    explicitly, each spin change comes back as a reaction of that size a step later and the
+    spin oscillates with growing amplitude (measured: x1.2 per step). The virtual-mass scheme
+    (Schwarz, Kempe & Froehlich 2015) must converge where the explicit update diverges."""
+    from solver.scene import load_scene
+    from solver.step import Step
+
+    def spin(virtual):
+        st = Step(load_scene("sphere_shear", ["run.steps=200"]))
+        if not virtual:
+            st.spheres.set_virtual_inertia(0.0, 0.0)
+        out = []
+        for _ in range(40):
+            st()
+            out.append(st.spheres.w[0, 1])
+        return np.array(out)
+
+    gamma = 0.02 / 40
+    explicit, implicit = spin(False), spin(True)
+    assert np.abs(explicit).max() > 10 * gamma  # grows without bound
+    assert np.all(np.abs(implicit) < gamma)     # bounded, approaching gamma / 2
+    assert 0 < implicit[-1] < gamma
+
+
+def test_fixed_sphere_touching_the_wall_in_shear():
+    """Walls and spheres coexist: a fixed sphere resting on the bottom wall (centre at z = a) in
+    linear shear gamma. O'Neill (1968): drag 1.7005 x 6 pi mu a^2 gamma; Goldman, Cox & Brenner
+    (1967): torque 0.944 x 4 pi mu a^3 gamma, both for an unbounded shear flow. Here the top wall
+    is 10a away and the periodic images make a 3% monolayer, and the gap under the sphere is not
+    resolved at a = 4 (the paper adds lubrication for exactly that), so the tolerances are 7%
+    on the drag and 20% on the torque, which depends most on the gap region (measured after
+    3000 steps: 0.962 and 0.864; at steady state, 12000 steps: 0.953 and 0.855)."""
+    ds = run_shipped("sphere_wall_shear", "run.steps=3000", "output.interval=500")
+    a, nu, gamma = 4.0, 0.1, 0.01 / 40
+    F = ds.force.sel(component="x").values[-1, 0] / (1.7005 * 6 * math.pi * nu * a * a * gamma)
+    T = ds.torque.sel(component="y").values[-1, 0] / (0.944 * 4 * math.pi * nu * a**3 * gamma)
+    assert abs(F - 1) < 0.07, F
+    assert abs(T - 1) < 0.20, T
+    assert np.isfinite(ds.u_max.values).all()
