@@ -2,4 +2,5 @@ format: jb-book
 root: intro
 chapters:
   - file: fluid
+  - file: ibm
   - file: particles

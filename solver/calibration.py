@@ -6,6 +6,14 @@ momentum balance of the box), and the superficial velocity U is the mean fluid v
 the box. The hydrodynamic radius a is the one for which the Sangani & Acrivos (1982) array drag
 6 pi mu a U K(2a/L), with the full series of their Eq. (60), equals the measured drag.
 
+Large boxes: the box momentum relaxes on rho L^3 / (6 pi mu a K), 4e5 steps at L = 96, a = 6.
+`measure_quasi_steady` starts the fluid at the uniform velocity the expected drag implies, so
+the mean momentum is already near its final value; only the flow around the sphere has to
+develop, on the viscous time L^2 / (4 pi^2 nu) of the box's slowest shear mode. Since Stokes
+drag follows the mean velocity instantaneously on that slower time scale, the pair (IBM force,
+box-mean velocity) then gives a through the same relation, at any moment after the local
+transient.
+
 The table (config/calibration.yaml) maps (kernel, dtype, nu, a_g) to a; scenes state a, and
 `a_g_for` inverts the table by interpolation. A combination that is not in the table is refused
 with the command that makes the entry.
@@ -53,6 +61,35 @@ def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spaci
             "iterations": int(iterations), "spacing": float(spacing), "steps": steps,
             "a": analytic.hydrodynamic_radius(drag, L, nu, U), "U": U,
             "drag_ibm_over_fLcube": float(F[0, 0] / drag), "residual_over_U": res / U,
+            "wall_time_s": time.perf_counter() - t0}
+
+
+def measure_quasi_steady(a_g, L, a_expected, nu=0.1, kernel="roma3", dtype="float64", iterations=3,
+                         spacing=0.7, g=1e-6, relax_times=2.0):
+    """Hydrodynamic radius from the IBM force and the box-mean velocity after relax_times viscous
+    times L^2 / (4 pi^2 nu), starting from the uniform velocity that the drag of a sphere of
+    radius a_expected implies (see the module docstring)."""
+    fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True)
+    U0 = g * L**3 / (6 * math.pi * nu * a_expected * float(analytic.sangani_acrivos_K(2 * a_expected / L)))
+    u = np.zeros((3, L, L, L))
+    c = np.arange(L) + 0.5 - L / 2.0
+    r2 = c[:, None, None] ** 2 + c[None, :, None] ** 2 + c[None, None, :] ** 2
+    # the mean velocity of the box is U0 with the sphere's interior at rest, as it will be
+    u[0] = np.where(r2 > a_g**2, U0 * L**3 / (L**3 - 4 / 3 * math.pi * a_g**3), 0.0)
+    fl.initialize(None, u)
+    ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations)
+    x = np.full((1, 3), L / 2.0)
+    zero = np.zeros((1, 3))
+    steps = int(relax_times * L * L / (4 * math.pi**2 * nu))
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        F, _, res = ib.force(fl, x, zero, zero, residual=False)
+        fl.step()
+    F, _, res = ib.force(fl, x, zero, zero)
+    _, u = fl.macroscopic()
+    U = float(u[0].mean())
+    return {"a_g": float(a_g), "L": int(L), "nu": float(nu), "steps": steps, "U": U, "U_start": U0,
+            "a": analytic.hydrodynamic_radius(float(F[0, 0]), L, nu, U), "residual_over_U": res / U,
             "wall_time_s": time.perf_counter() - t0}
 
 

@@ -20,6 +20,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scene key, e.g. --set fluid.nu=0.05 (repeatable)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.add_argument("--checkpoint", help="checkpoint file (default OUT.ckpt when the scene sets checkpoint.interval); "
+                                        "a run finding one of its own scene resumes from it")
     c = sub.add_parser("check", help="validate a scene and print what it implies, without running")
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -53,10 +55,13 @@ def cmd_run(args) -> int:
     from .scene import load_scene
     from .simulation import run_scene
 
+    from .checkpoint import remove
+
     scene = load_scene(args.scene, args.set)
     out = Path(args.output)
+    cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
     try:
-        ds = run_scene(scene, progress=not args.no_progress)
+        ds = run_scene(scene, progress=not args.no_progress, checkpoint_path=cp)
     except InstabilityError as exc:
         if exc.partial is not None:
             write_netcdf(exc.partial, _partial_path(out))
@@ -65,6 +70,7 @@ def cmd_run(args) -> int:
             print(f"error: {exc}", file=sys.stderr)
         return 1
     write_netcdf(ds, out)
+    remove(cp)
     print(f"wrote {out} ({ds.attrs['steps_done']} steps, {float(ds['mlups']):.1f} MLUPS)")
     return 0
 

@@ -118,13 +118,35 @@ class Spheres:
         return float(0.5 * m * (self.v[f] ** 2).sum() + 0.5 * 0.4 * m * self.a**2 * (self.w[f] ** 2).sum())
 
 
+def read_bed(path, a: float):
+    """Centres (lattice units) and kinds of a bed dataset's spheres (positions stored in radii;
+    fixed spheres stay fixed, the others are free), and the bed's attributes."""
+    import xarray as xr
+
+    with xr.open_dataset(path) as ds:
+        x = np.column_stack([ds.x.values, ds.y.values, ds.z.values]) * a
+        kinds = np.where(ds.fixed.values.astype(bool), KINDS["fixed"], KINDS["free"]).astype(np.int8)
+        attrs = dict(ds.attrs)
+    return x, kinds, attrs
+
+
+def sphere_list(scene: dict):
+    """(positions, velocities, angular velocities, kinds) of the scene's spheres."""
+    p = scene["particles"]
+    if p.get("bed"):
+        x, kinds, _ = read_bed(p["bed"]["path"], p["radius"])
+        z = np.zeros_like(x)
+        return x, z, z.copy(), kinds
+    sph = p["spheres"]
+    return ([s["position"] for s in sph], [s["velocity"] for s in sph], [s["angular_velocity"] for s in sph],
+            [s["kind"] for s in sph])
+
+
 def from_scene(scene: dict) -> Spheres:
     p = scene["particles"]
     d = scene["domain"]
-    sph = p["spheres"]
-    return Spheres(p["radius"], [s["position"] for s in sph], [s["velocity"] for s in sph],
-                   [s["angular_velocity"] for s in sph], [s["kind"] for s in sph], p["density_ratio"],
-                   p["gravity"], box=(d["nx"], d["ny"], d["nz"]),
+    x, v, w, kinds = sphere_list(scene)
+    return Spheres(p["radius"], x, v, w, kinds, p["density_ratio"], p["gravity"], box=(d["nx"], d["ny"], d["nz"]),
                    z_periodic=scene["boundaries"]["z"] == "periodic")
 
 
@@ -136,14 +158,14 @@ def expected_speed(scene: dict) -> tuple[float, str]:
         return 0.0, "no spheres"
     a = p["radius"]
     best = (0.0, "spheres at rest")
-    for i, s in enumerate(p["spheres"]):
+    for i, s in enumerate(p.get("spheres") or []):
         if s["kind"] == "fixed":
             continue
         speed = float(np.linalg.norm(s["velocity"]) + a * np.linalg.norm(s["angular_velocity"]))
         if speed > best[0]:
             best = (speed, f"surface speed of particles.spheres[{i}]")
     g = float(np.linalg.norm(p["gravity"]))
-    if g > 0 and any(s["kind"] == "free" for s in p["spheres"]):
+    if g > 0 and (p.get("bed") or any(s["kind"] == "free" for s in p["spheres"])):
         us = 2.0 / 9.0 * (p["density_ratio"] - 1.0) * g * a * a / scene["fluid"]["nu"]
         if us > best[0]:
             best = (us, "Stokes settling velocity of the free spheres")
@@ -164,7 +186,23 @@ def scene_problems(scene: dict) -> list[str]:
     L = np.array([d["nx"], d["ny"], d["nz"]], dtype=float)
     a = p["radius"]
     walls = scene["boundaries"]["z"] == "walls"
-    x = np.array([s["position"] for s in p["spheres"]], dtype=float)
+    if bool(p.get("bed")) == bool(p.get("spheres")):
+        return problems + ["'particles': give exactly one of 'spheres' (a list) and 'bed' (a bed dataset)"]
+    if p.get("bed"):
+        import os
+
+        path = p["bed"]["path"]
+        if not os.path.exists(path):
+            return problems + [f"'particles.bed.path' = {path!r}: no such file (make one with python -m solver bed -o {path})"]
+        x, kinds, attrs = read_bed(path, a)
+        for key, n, name in (("L_over_a", L[0], "nx"), ("W_over_a", L[1], "ny")):
+            if abs(float(attrs[key]) * a - n) > 1e-6:
+                problems.append(f"the bed is {attrs[key]:g} radii long in {name[1]} but 'domain.{name}' = {n:g} is not "
+                                f"{attrs[key]:g} x particles.radius = {float(attrs[key]) * a:g}")
+        kinds = ["free" if k == KINDS["free"] else "fixed" for k in kinds]
+    else:
+        x = np.array([s["position"] for s in p["spheres"]], dtype=float)
+        kinds = [s["kind"] for s in p["spheres"]]
     for i, xi in enumerate(x):
         # periodic directions take any coordinate; between walls the sphere must fit
         if walls and not (a - 1e-9 <= xi[2] <= L[2] - a + 1e-9):
@@ -173,17 +211,20 @@ def scene_problems(scene: dict) -> list[str]:
     if 2 * a >= min(L[0], L[1]) or (not walls and 2 * a >= L[2]):
         problems.append(f"'particles.radius' = {a:g} does not fit the periodic box (diameter must be below the box side)")
     n = len(x)
-    if 1 < n <= 5000:
+    if 1 < n <= 20000:
         r = x[:, None, :] - x[None, :, :]
         per = [0, 1] + ([] if walls else [2])
         for dim in per:
             r[..., dim] -= L[dim] * np.round(r[..., dim] / L[dim])
         dist = np.sqrt((r**2).sum(-1)) + np.eye(n) * 1e300
         i, j = np.unravel_index(np.argmin(dist), dist.shape)
-        if dist[i, j] < 2 * a - 1e-9:
+        if dist[i, j] < 2 * a * (1 - 1e-8):
             problems.append(f"'particles.spheres[{min(i, j)}]' and '[{max(i, j)}]' overlap: centre distance "
                             f"{dist[i, j]:.4g} < 2a = {2 * a:g}")
-    kinds = [s["kind"] for s in p["spheres"]]
+    if p["collisions"]["enabled"] and "prescribed" in kinds:
+        problems.append("'particles.collisions.enabled' with prescribed spheres: collisions need free and fixed spheres only")
+    if p["collisions"]["enabled"] and not walls:
+        problems.append("'particles.collisions.enabled' needs 'boundaries.z' = walls")
     if "free" in kinds and p["density_ratio"] <= scene["limits"]["density_ratio_min"]:
         problems.append(f"'particles.density_ratio' = {p['density_ratio']:g} with free spheres; allowed: > "
                         f"limits.density_ratio_min = {scene['limits']['density_ratio_min']:g} (explicit coupling "

@@ -2,9 +2,12 @@
 
 Order (paper Sec. III): immersed-boundary forcing on the fluid from the spheres' present state
 (hydrodynamic force and torque on every sphere as its by-product), the fluid's stream-collide with
-that force, then the particle update (Newton-Euler of the free spheres; straight-line motion of
-the prescribed ones). A scene without spheres builds a plain fluid: no force field, no surface
-points, no sphere arrays, and its step is the fluid's step alone.
+that force, then the particle update: Newton-Euler velocity update of the free spheres under the
+hydrodynamic force and net weight, implicit radial lubrication (solver/lubrication.py), and
+motion over the step, event-driven with hard-sphere collisions (solver/collisions.py) when
+they are on, in straight lines otherwise. A scene without spheres builds a plain fluid: no
+force field, no surface points, no sphere arrays, and its step is the fluid's step alone; one
+without lubrication never builds its pair list.
 """
 from __future__ import annotations
 
@@ -23,6 +26,8 @@ class Step:
         self.fluid.initialize(*fluid_mod.initial_fields(scene))
         self.spheres = None
         self.ibm = None
+        self.collisions = self.lubrication = None
+        self.n_collisions = 0
         self.residual = None
         self.models = ["fluid"] + (["walls"] if scene["boundaries"]["z"] == "walls" else [])
         if p:
@@ -44,6 +49,13 @@ class Step:
                             if k in kinds]
             if np.any(self.spheres.g != 0) and self.spheres.free.any():
                 self.models.append("gravity")
+            self.collisions = p["collisions"] if p["collisions"]["enabled"] else None
+            self.lubrication = p["lubrication"] if p["lubrication"]["enabled"] else None
+            if self.collisions:
+                self.models.append("collisions")
+            if self.lubrication:
+                self.models.append("lubrication")
+                self.F_lub = np.zeros_like(self.spheres.x)
             if p["balance_weight"]:
                 # the mean pressure gradient that carries the spheres' net weight: without it a
                 # fully periodic box accelerates as a whole
@@ -67,4 +79,32 @@ class Step:
                 self.residual = res
             self.fluid.step()
             sp.accelerate(self.F, self.T)
-            sp.move()
+            if self.lubrication:
+                self._lubricate()
+            if self.collisions:
+                self._collide()
+            else:
+                sp.move()
+
+    def _lubricate(self):
+        from .collisions import build_neighbours
+        from .lubrication import apply
+
+        sp, lub = self.spheres, self.lubrication
+        a = sp.a
+        fixed = ~sp.free
+        Lx, Ly = sp.box[0], sp.box[1]
+        start, partners = build_neighbours(sp.x, fixed, a * (2.0 + lub["delta"]), Lx, Ly)
+        self.F_lub[:] = 0.0
+        # the excess mass m_e is the inertia every non-hydrodynamic force acts on (particles.py)
+        apply(sp.x, sp.v, fixed, a, sp.m_eff, 1.0, self.fluid.nu, lub["delta"] * a, lub["eps"] * a, 1.0,
+              Lx, Ly, start, partners, self.F_lub)
+
+    def _collide(self):
+        from .collisions import advance
+
+        sp, c = self.spheres, self.collisions
+        self.n_collisions = advance(sp.x, sp.v, sp.w, ~sp.free, sp.a, 1.0, sp.box, c["restitution"],
+                                    c["friction"], v_elastic=c["v_elastic"], max_collisions=c["max_per_step"],
+                                    walls=(True, True))
+        sp.wrap()

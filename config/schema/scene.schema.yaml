@@ -97,6 +97,11 @@ properties:
     required: [steps]
     properties:
       steps: {type: integer, minimum: 0, maximum: 1000000000, description: time steps to run}
+      shear_rate_nominal:
+        type: number
+        minimum: 0
+        default: 0.0
+        description: nominal shear rate, for the progress bar's time in units of 1/gamma (0 for none)
   output:
     type: object
     additionalProperties: false
@@ -114,10 +119,11 @@ properties:
   particles:
     type: object
     additionalProperties: false
-    required: [radius, spheres]
+    required: [radius]
     description: >
-      rigid spheres coupled to the fluid by the immersed boundary (solver/ibm.py). A scene
-      without this section has no spheres and allocates nothing for them.
+      rigid spheres coupled to the fluid by the immersed boundary (solver/ibm.py), listed in
+      `spheres` or read from a bed dataset (`bed`), exactly one of the two. A scene without
+      this section has no spheres and allocates nothing for them.
     properties:
       radius:
         type: number
@@ -162,6 +168,37 @@ properties:
             maximum: 20
             default: 3
             description: direct-forcing iterations per step (the calibration table is made with 3)
+      bed:
+        type: object
+        additionalProperties: false
+        required: [path]
+        description: a bed dataset of `python -m solver bed` (positions in radii, fixed flags); its mobile spheres are free
+        properties:
+          path: {type: string, description: netCDF file of the bed}
+      collisions:
+        type: object
+        additionalProperties: false
+        default: {enabled: false}
+        description: event-driven hard-sphere collisions between free spheres, fixed spheres and walls (solver/collisions.py)
+        properties:
+          enabled: {type: boolean, default: false}
+          restitution: {type: number, minimum: 0, maximum: 1, default: 1.0, description: normal restitution e}
+          friction: {type: number, minimum: 0, default: 0.1, description: "friction mu (.inf: always sticking)"}
+          v_elastic:
+            type: number
+            minimum: 0
+            default: 0.0
+            description: impacts slower than this are elastic (inelastic-collapse remedy; lattice units)
+          max_per_step: {type: integer, minimum: 1, default: 1000000, description: collision budget of one step}
+      lubrication:
+        type: object
+        additionalProperties: false
+        default: {enabled: false}
+        description: radial Nguyen-Ladd lubrication (paper Eq. (5); solver/lubrication.py)
+        properties:
+          enabled: {type: boolean, default: false}
+          delta: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: cutoff gap, in radii}
+          eps: {type: number, exclusiveMinimum: 0, default: 2.0e-4, description: saturation gap, in radii}
       spheres:
         type: array
         minItems: 1
@@ -177,6 +214,47 @@ properties:
             position: {type: array, items: {type: number}, minItems: 3, maxItems: 3, description: centre (x, y, z)}
             velocity: {type: array, items: {type: number}, minItems: 3, maxItems: 3, default: [0.0, 0.0, 0.0]}
             angular_velocity: {type: array, items: {type: number}, minItems: 3, maxItems: 3, default: [0.0, 0.0, 0.0]}
+  diagnostics:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: what a scene with spheres records besides the sphere time series (every output.interval steps)
+    properties:
+      profiles:
+        type: boolean
+        default: false
+        description: z-profiles of interstitial u_x, solids fraction, solids flux and phi-weighted omega_y
+      average_from:
+        type: integer
+        minimum: 0
+        default: 0
+        description: first step of the time average of the profiles (and of the shear-rate fit)
+      fit_above_bed:
+        type: number
+        minimum: 0
+        default: 2.0
+        description: the shear-rate fit starts this many radii above the bed's top (bed height + a)
+      fit_below_top:
+        type: number
+        minimum: 0
+        default: 1.0
+        description: ... and ends this many radii below the top wall
+      n_top: {type: integer, minimum: 1, default: 44, description: spheres that define the bed height}
+      snapshot_interval:
+        type: integer
+        minimum: 0
+        default: 0
+        description: steps between fluid snapshots (pressure, velocity) on the mid y-plane; 0 for none
+  checkpoint:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      interval:
+        type: integer
+        minimum: 0
+        default: 0
+        description: steps between checkpoints (0 for none); a multiple of output.interval
   limits:
     type: object
     additionalProperties: false
