@@ -4,6 +4,18 @@ entries:
 - kernel: roma3
   dtype: float64
   nu: 0.1
+  a_g: 2.550797689047806
+  a: 3.0005521385979046
+  L: 12
+  iterations: 1
+  spacing: 0.7
+  steps: 938
+  residual_over_U: 0.09482059612903543
+  command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 1 --spacing 0.7
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
   a_g: 2.4551586827035896
   a: 2.9999840767740205
   L: 12

@@ -51,7 +51,11 @@ def save(path, scene, step, rec, wall_time: float) -> None:
 def load(path, scene, step, rec):
     """Restore a checkpoint into a freshly built step and recorder; returns the wall time
     already spent, or None when there is no checkpoint."""
-    if path is None or not Path(path).exists():
+    if path is None:
+        return None
+    for stale in Path(path).parent.glob(Path(path).name + ".*.tmp"):
+        stale.unlink()  # a save that was killed half-way; the checkpoint itself is whole
+    if not Path(path).exists():
         return None
     with open(path, "rb") as fh:
         state = pickle.load(fh)

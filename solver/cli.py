@@ -40,6 +40,14 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("--box", type=float, default=4.0, help="box side in units of a (default 4)")
     k.add_argument("--iterations", type=int, default=3, help="direct-forcing iterations per step (default 3)")
     k.add_argument("--spacing", type=float, default=0.7, help="surface-point spacing (default 0.7)")
+    cs = sub.add_parser("case", help="run a case of the paper (config/cases.yaml) at a fidelity profile")
+    cs.add_argument("case", help="case name, e.g. B")
+    cs.add_argument("--profile", default="quick", help="profile of config/profiles.yaml (default quick)")
+    cs.add_argument("-o", "--output", help="output netCDF file")
+    cs.add_argument("--bed", help="bed dataset (default: made with the case's seed next to the output)")
+    cs.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key of the scene")
+    cs.add_argument("--print-scene", action="store_true", help="print the scene YAML and exit")
+    cs.add_argument("--no-progress", action="store_true")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     return p
@@ -57,7 +65,7 @@ def cmd_run(args) -> int:
 
     from .checkpoint import remove
 
-    scene = load_scene(args.scene, args.set)
+    scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set)
     out = Path(args.output)
     cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
     try:
@@ -73,6 +81,42 @@ def cmd_run(args) -> int:
     remove(cp)
     print(f"wrote {out} ({ds.attrs['steps_done']} steps, {float(ds['mlups']):.1f} MLUPS)")
     return 0
+
+
+def case_bed(case_name, profile_name, bed, out, progress=True):
+    """The bed of a case: the given file, or one made (once) next to the output."""
+    from .bed import generate, load_bed_config
+    from .cases import bed_config_overrides, get, load_cases, load_profiles
+    from .io import write_netcdf
+
+    case = get(case_name, load_cases(), "case")
+    prof = get(profile_name, load_profiles(), "profile")
+    if bed is None:
+        bed = Path(out).with_name(Path(out).stem + ".bed.nc")
+        if not bed.exists():
+            write_netcdf(generate(load_bed_config(bed_config_overrides(case, prof)), progress=progress), bed)
+    return str(bed)
+
+
+def cmd_case(args) -> int:
+    import xarray as xr
+
+    from .cases import case_scene
+    from .errors import SceneError
+    from .scene import dump_scene, load_scene
+
+    if not args.print_scene and not args.output:
+        raise SceneError("case: give -o OUT.nc (or --print-scene)")
+    out = args.output or "case.nc"
+    bed = case_bed(args.case, args.profile, args.bed, out, progress=not args.no_progress)
+    with xr.open_dataset(bed) as ds:
+        h = float(ds.attrs["bed_height"])
+    scene = load_scene(case_scene(args.case, args.profile, bed, h), args.set)
+    if args.print_scene:
+        print(dump_scene(scene), end="")
+        return 0
+    args.scene, args.checkpoint = scene, None
+    return cmd_run(args)
 
 
 def cmd_check(args) -> int:
@@ -136,6 +180,8 @@ def main(argv=None) -> int:
             return cmd_bed(args)
         if args.command == "calibrate":
             return cmd_calibrate(args)
+        if args.command == "case":
+            return cmd_case(args)
         if args.command == "bench":
             from .bench import main as bench_main
 

@@ -1,0 +1,52 @@
+# The fidelity ladder (solver/cases.py turns a case and a profile into a scene). Lengths in
+# sphere radii, times in units of the nominal 1/gamma, unless a key says otherwise. The cost
+# and the error of each rung are measured in the book's coupled-step chapter.
+profiles:
+  smoke:
+    description: a whole case in about a minute on 2 cores, for tests; no physics to be read from it
+    a: 3.0                 # radius in lattice spacings (calibration table entry needed)
+    nu: 0.1
+    L_over_a: 20.0
+    W_over_a: 10.0
+    H_over_a: 20.0
+    run: 1.0               # run length, units of 1/gamma_nominal
+    average_from: 0.5
+    samples: 20            # time-series samples over the run
+    snapshots: 2
+    checkpoints: 4         # checkpoints over the run
+    dtype: float64
+    iterations: 1          # one forcing pass (its own calibration entry): 2x cheaper IBM
+    mach_max: 0.35
+  quick:
+    description: >
+      the workflow's default; every case of the paper in about 2 hours on 2 cores, so runs
+      are short (6/gamma against the paper's 300/gamma) and the bed has no time to become
+      stationary: a first look, not a reproduction
+    a: 3.0
+    nu: 0.1
+    L_over_a: 20.0
+    W_over_a: 10.0
+    H_over_a: 20.0
+    run: 6.0
+    average_from: 3.0
+    samples: 60
+    snapshots: 4
+    checkpoints: 12
+    dtype: float64
+    iterations: 1
+    mach_max: 0.35
+  paper:
+    description: the paper's settings (a = 6, nu = 0.1, 20a x 10a x 20a, to 300/gamma0, averages from 100/gamma0)
+    a: 6.0
+    nu: 0.1
+    L_over_a: 20.0
+    W_over_a: 10.0
+    H_over_a: 20.0
+    run: 300.0
+    average_from: 100.0
+    samples: 3000
+    snapshots: 30
+    checkpoints: 300
+    dtype: float64
+    iterations: 3
+    mach_max: 0.3

@@ -1,0 +1,28 @@
+# JSON Schema of config/profiles.yaml, the fidelity ladder.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: profiles
+type: object
+additionalProperties: false
+required: [profiles]
+properties:
+  profiles:
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [a, nu, L_over_a, W_over_a, H_over_a, run, average_from, samples]
+      properties:
+        description: {type: string}
+        a: {type: number, minimum: 2, maximum: 16, description: sphere radius in lattice spacings}
+        nu: {type: number, exclusiveMinimum: 0, description: kinematic viscosity, lattice units}
+        L_over_a: {type: number, exclusiveMinimum: 0}
+        W_over_a: {type: number, exclusiveMinimum: 0}
+        H_over_a: {type: number, exclusiveMinimum: 0}
+        run: {type: number, exclusiveMinimum: 0, description: run length in units of 1/gamma_nominal}
+        average_from: {type: number, minimum: 0, description: start of the averages, units of 1/gamma_nominal}
+        samples: {type: integer, minimum: 2, description: time-series samples over the run}
+        snapshots: {type: integer, minimum: 0, default: 0, description: fluid snapshots over the run}
+        checkpoints: {type: integer, minimum: 0, default: 0, description: checkpoints over the run}
+        dtype: {enum: [float64, float32], default: float64}
+        iterations: {type: integer, minimum: 1, default: 3, description: direct-forcing iterations}
+        mach_max: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.3}
