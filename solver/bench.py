@@ -69,13 +69,25 @@ def run(shape=PAPER_GRID, particles: bool = True) -> dict:
         res[f"roofline_fraction_{dt}"] = m / roof
         res[f"roofline_fraction_nt_{dt}"] = m / (bw_nt * 1e9 / BYTES_PER_CELL[dt] / 1e6)
     if particles:
-        pu = particle_update()
-        res.update(pu)
-        fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
-        res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
-        ib = ibm_step()
-        res.update(ib)
-        res["ibm_over_fluid_step"] = ib["ibm_step_s"] / fluid_step_s
+        import tempfile
+        from pathlib import Path
+
+        from .bed import generate, load_bed_config
+        from .io import write_netcdf
+
+        with tempfile.TemporaryDirectory() as tmp:
+            bed_path = Path(tmp) / "bed.nc"
+            write_netcdf(generate(load_bed_config(["seed=1"]), progress=False), bed_path)
+            pu = particle_update(bed_path)
+            res.update(pu)
+            fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
+            res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
+            ib = ibm_step(bed_path)
+            res.update(ib)
+            res["ibm_over_fluid_step"] = ib["ibm_step_s"] / fluid_step_s
+            bs = bed_step(bed_path)
+            res.update(bs)
+            res["bed_step_over_fluid_mlups"] = bs["bed_step_mlups"] / res["mlups_float64"]
     return res
 
 
@@ -91,6 +103,11 @@ def format_table(res: dict) -> str:
         lines.append(f"particle update, 286 spheres on a bed at rest: {res['particle_step_s'] * 1e3:.2f} ms/step "
                      f"({res['particle_over_fluid_step']:.2f} of the float64 fluid step), "
                      f"{res['collisions_per_step']:.0f} collisions/step, {res['collisions_per_s']:.3g} collisions/s")
+    if "bed_step_s" in res:
+        lines.append(f"coupled bed step, case B at the paper's settings: {res['bed_step_mlups']:.2f} MLUPS "
+                     f"({res['bed_step_over_fluid_mlups']:.2f} of the fluid-only MLUPS; target 0.5); per step "
+                     f"{res['bed_step_s'] * 1e3:.0f} ms = IBM {res['bed_step_ibm_s'] * 1e3:.0f} + fluid "
+                     f"{res['bed_step_fluid_s'] * 1e3:.0f} + particles {res['bed_step_particles_s'] * 1e3:.0f}")
     if "ibm_step_s" in res:
         lines.append(f"immersed boundary, 286 spheres ({res['ibm_points']} points, 3 iterations): "
                      f"{res['ibm_point_updates_per_s']:.3g} point updates/s, {res['ibm_step_s'] * 1e3:.1f} ms/step "
@@ -147,14 +164,16 @@ def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
             "collisions_per_s": n / el if el > 0 else 0.0}
 
 
-def ibm_step(steps: int = 3, seed: int = 1) -> dict:
+def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
     """The immersed-boundary forcing for the paper's 286 spheres (a = 6, calibrated a_g) on the
     paper's grid, with 3 forcing iterations, and the coupled fluid + IBM step."""
+    import xarray as xr
+
     from .bed import generate, load_bed_config
     from .calibration import a_g_for
     from .ibm import SphereBoundary
 
-    ds = generate(load_bed_config([f"seed={seed}"]), progress=False)
+    ds = xr.open_dataset(bed_path) if bed_path else generate(load_bed_config([f"seed={seed}"]), progress=False)
     a = 6.0
     x = np.column_stack([ds.x, ds.y, ds.z]) * a
     fl = Fluid(PAPER_GRID, nu=0.1, wall_velocity_top=(0.01, 0.0), force_field=True)
@@ -166,7 +185,7 @@ def ibm_step(steps: int = 3, seed: int = 1) -> dict:
     t_ibm = t_fluid = 0.0
     for _ in range(steps):
         t = time.perf_counter()
-        ib.force(fl, x, v, w)
+        ib.force(fl, x, v, w, residual=False)
         t_ibm += time.perf_counter() - t
         t = time.perf_counter()
         fl.step()
@@ -175,3 +194,38 @@ def ibm_step(steps: int = 3, seed: int = 1) -> dict:
     cells = PAPER_GRID[0] * PAPER_GRID[1] * PAPER_GRID[2]
     return {"ibm_points": npts, "ibm_point_updates_per_s": npts * steps / t_ibm,
             "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
+
+
+def bed_step(bed_path, steps: int = 6) -> dict:
+    """The coupled step of case B at the paper's settings (a = 6, nu = 0.1, 286 spheres on the
+    120 x 60 x 120 grid, 3 forcing iterations, collisions and lubrication), timed part by part
+    after the bed has been sheared for a few steps."""
+    import xarray as xr
+
+    from .cases import case_scene
+    from .scene import load_scene
+    from .step import Step
+
+    with xr.open_dataset(bed_path) as ds:
+        h = float(ds.attrs["bed_height"])
+    st = Step(load_scene(case_scene("B", "paper", str(bed_path), h)))
+    st(3)
+    sp = st.spheres
+    parts = {"ibm": 0.0, "fluid": 0.0, "particles": 0.0}
+    for _ in range(steps):
+        t = time.perf_counter()
+        st.F, st.T, _ = st.ibm.force(st.fluid, sp.x, sp.v, sp.w, residual=False)
+        t1 = time.perf_counter()
+        st.fluid.step()
+        t2 = time.perf_counter()
+        sp.accelerate(st.F, st.T)
+        st._lubricate()
+        st._collide()
+        t3 = time.perf_counter()
+        parts["ibm"] += t1 - t
+        parts["fluid"] += t2 - t1
+        parts["particles"] += t3 - t2
+    total = sum(parts.values()) / steps
+    cells = st.fluid.h[0].size
+    return {"bed_step_s": total, "bed_step_mlups": cells / total / 1e6,
+            **{f"bed_step_{k}_s": v / steps for k, v in parts.items()}}

@@ -34,6 +34,7 @@ from .ibm import SphereBoundary
 from .scene import CONFIG_DIR, read_yaml
 
 TABLE = CONFIG_DIR / "calibration.yaml"
+CAL_TOL = 2e-3  # secant tolerance of `calibrate` on a
 
 
 def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, g=1e-6,
@@ -127,13 +128,15 @@ def a_g_for(a, nu, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, p
         raise SceneError(f"no hydrodynamic-radius calibration for {what}; make it with: {cmd}")
     ha = np.array([r[0] for r in rows])
     ag = np.array([r[1] for r in rows])
-    if not (ha[0] - 1e-6 <= a <= ha[-1] + 1e-6):
+    # an entry is good to the secant tolerance of `calibrate` (2e-3 in a), so a within that of
+    # the table's ends takes the end's a_g
+    if not (ha[0] - CAL_TOL <= a <= ha[-1] + CAL_TOL):
         raise SceneError(f"hydrodynamic radius a = {a} is outside the calibration table for {what} "
                          f"(calibrated: {', '.join(f'{v:.3f}' for v in ha)}); make it with: {cmd}")
     return float(np.interp(a, ha, ag))
 
 
-def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=2e-3, log=print,
+def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=CAL_TOL, log=print,
               iterations=3, spacing=0.7):
     """Find a_g whose hydrodynamic radius is a (secant iterations on a - a_g), in a box of side
     ~box_over_a * a; returns the final measurement."""
