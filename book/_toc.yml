@@ -4,3 +4,4 @@ chapters:
   - file: fluid
   - file: ibm
   - file: particles
+  - file: coupled

@@ -77,6 +77,7 @@ def cmd_run(args) -> int:
         else:
             print(f"error: {exc}", file=sys.stderr)
         return 1
+    ds.attrs.update(getattr(args, "attrs", {}))
     write_netcdf(ds, out)
     remove(cp)
     print(f"wrote {out} ({ds.attrs['steps_done']} steps, {float(ds['mlups']):.1f} MLUPS)")
@@ -116,6 +117,7 @@ def cmd_case(args) -> int:
         print(dump_scene(scene), end="")
         return 0
     args.scene, args.checkpoint = scene, None
+    args.attrs = {"case": args.case, "profile": args.profile, "bed": bed}
     return cmd_run(args)
 
 

@@ -256,6 +256,14 @@ def _bed_results(ds, scene, step):
     ds["Re"] = variable((), g0 * a * a / nu, "1", "particle Reynolds number Re = gamma0 a^2 / nu")
     ds["theta"] = variable((), nu * g0 / (g * (sp.density_ratio - 1) * 2 * a) if g > 0 else float("nan"), "1",
                            "Shields number theta = rho nu gamma0 / (g (rho_p - rho) 2a)")
+    series = []
+    for prof in ds.ux_interstitial.values:
+        try:
+            series.append(shear_rate(ds.z.values, prof, z_lo, z_hi))
+        except ValueError:
+            series.append(float("nan"))
+    ds["gamma0_t"] = variable(("time",), np.array(series), "per time step",
+                              "shear rate fitted to each sample's interstitial profile (same z range as gamma0)")
     ds["k_star"] = variable(("time",), ds.kp_mean.values / (a * g0) ** 2, "1",
                             "mean particle kinetic energy <k_p*> = <|u_p|^2> / 2 / (a gamma0)^2")
     ds.attrs.update({"average_from": int(dg["average_from"]), "shear_fit_z": [z_lo, z_hi]})

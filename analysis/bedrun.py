@@ -1,0 +1,130 @@
+"""Measures of a sheared-bed dataset (one case at one profile), as the paper defines them.
+
+Reads the dataset only (variables of solver/simulation.py; lengths in lattice spacings, times in
+steps, a and the scene in the attributes). Windows are in steps; `window(ds)` is the dataset's
+own averaging window (from attribute `average_from` to the end).
+"""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+import yaml
+
+
+def scene(ds: xr.Dataset) -> dict:
+    return yaml.safe_load(ds.attrs["scene"])
+
+
+def window(ds: xr.Dataset, start=None, end=None) -> xr.DataArray:
+    """Boolean mask over `time`: start <= t <= end (defaults: the dataset's averaging window)."""
+    t = ds.time
+    start = ds.attrs.get("average_from", 0) if start is None else start
+    end = int(t[-1]) if end is None else end
+    return (t >= start) & (t <= end)
+
+
+def fit_slope(z, u, z_lo, z_hi) -> float:
+    """Least-squares slope du/dz over z_lo <= z <= z_hi (finite values only)."""
+    z = np.asarray(z, dtype=float)
+    u = np.asarray(u, dtype=float)
+    sel = (z >= z_lo) & (z <= z_hi) & np.isfinite(u)
+    if sel.sum() < 3:
+        raise ValueError(f"fewer than 3 points between z = {z_lo:g} and {z_hi:g}")
+    return float(np.polyfit(z[sel], u[sel], 1)[0])
+
+
+def shear_numbers(ds: xr.Dataset, above_bed=2.0, below_top=1.0, win=None) -> dict:
+    """gamma0 (slope of the time-averaged interstitial profile from above_bed radii above the
+    bed's top to below_top radii under the top wall, paper Sec. II), Re = gamma0 a^2 / nu and
+    theta = nu gamma0 / (g (rho_p/rho - 1) 2a)."""
+    a, nu = float(ds.attrs["a"]), float(ds.attrs["nu"])
+    win = window(ds) if win is None else win
+    ux = ds.ux_interstitial.where(win, drop=True).mean("time")
+    h = float(ds.bed_height.where(win, drop=True).mean())
+    g0 = fit_slope(ds.z, ux, h + a + above_bed * a, float(ds.attrs["H"]) - below_top * a)
+    p = scene(ds)["particles"]
+    g = float(np.linalg.norm(p["gravity"]))
+    return {"gamma0": g0, "Re": g0 * a * a / nu,
+            "theta": nu * g0 / (g * (p["density_ratio"] - 1.0) * 2.0 * a) if g > 0 else float("nan")}
+
+
+def top_spheres(z: np.ndarray, n_top: int = 44) -> np.ndarray:
+    """Indices of the n_top highest sphere centres."""
+    return np.argsort(np.asarray(z))[::-1][:n_top]
+
+
+def bed_height_roughness(ds: xr.Dataset, n_top: int = 44, win=None) -> dict:
+    """Time averages over the window of the bed height (mean centre height of the n_top highest
+    spheres, Fig. 5) and of its roughness z_rms (their RMS spread), both in radii."""
+    a = float(ds.attrs["a"])
+    win = window(ds) if win is None else win
+    z = ds.position.sel(component="z").where(win, drop=True).values / a
+    tops = np.array([np.sort(zz)[::-1][:n_top] for zz in z])
+    return {"bed_height": float(tops.mean(axis=1).mean()), "z_rms": float(tops.std(axis=1).mean())}
+
+
+def kinetic_energy(ds: xr.Dataset, gamma0: float, win=None) -> dict:
+    """<k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over the mobile spheres (Fig. 5 caption): its time
+    series, and the mean and standard deviation over the window; n_p <k_p*> for Fig. 7."""
+    a = float(ds.attrs["a"])
+    win = window(ds) if win is None else win
+    mob = ds.fixed.values == 0
+    v = ds.velocity.values[:, mob]
+    k = 0.5 * (v**2).sum(axis=2).mean(axis=1) / (a * gamma0) ** 2
+    kw = k[win.values]
+    return {"k_star": k, "mean": float(kw.mean()), "std": float(kw.std()), "n_p": int(ds.particle.size),
+            "total_mean": float(ds.particle.size * kw.mean())}
+
+
+def mean_profiles(ds: xr.Dataset, win=None, phi_min: float = 0.025) -> dict:
+    """Time-averaged z-profiles over the window: phi, interstitial u_x, solids flux phi u_px,
+    phi omega_y, and the solids velocity u_px = flux / phi where phi > phi_min (NaN elsewhere,
+    as the paper shows it only there)."""
+    win = window(ds) if win is None else win
+    out = {k: ds[k].where(win, drop=True).mean("time").values
+           for k in ("phi", "ux_interstitial", "solids_flux", "phi_omega_y")}
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out["u_solids"] = np.where(out["phi"] > phi_min, out["solids_flux"] / out["phi"], np.nan)
+    out["z"] = ds.z.values
+    return out
+
+
+def solids_flow_rate(ds: xr.Dataset, gamma0: float, win=None) -> float:
+    """phi' = integral of phi u_px over z, per unit width, in units of gamma0 a^2 (Fig. 8, 14)."""
+    a = float(ds.attrs["a"])
+    prof = mean_profiles(ds, win)
+    dz = float(ds.z[1] - ds.z[0])
+    return float(prof["solids_flux"].sum() * dz / (gamma0 * a * a))
+
+
+def stokes_velocity(g: float, density_ratio: float, a: float, nu: float) -> float:
+    """U_s = (2/9) (rho_p/rho - 1) g a^2 / nu (Sec. IV B)."""
+    return 2.0 / 9.0 * (density_ratio - 1.0) * g * a * a / nu
+
+
+def velocity_pdf(ux: np.ndarray, Us: float, cutoff: float = 0.02, bins=None):
+    """PDF of u_x / U_s over the samples with |u_x| / U_s > cutoff (Fig. 12; the paper leaves out
+    the resting spheres below 0.02 U_s), and the mean of those samples."""
+    s = np.asarray(ux, dtype=float).ravel() / Us
+    s = s[np.abs(s) > cutoff]
+    bins = np.linspace(-0.5, 3.0, 36) if bins is None else bins
+    pdf, edges = np.histogram(s, bins=bins, density=True)
+    return pdf, edges, float(s.mean()) if s.size else float("nan")
+
+
+def force_star(ds: xr.Dataset, n_top: int = 44, win=None) -> np.ndarray:
+    """F* = F_h / ((4/3) pi a^3 (rho_p - rho) g) of the n_top highest spheres at each sampled
+    time in the window, shape (samples * n_top, 3) (Figs. 17, 18)."""
+    a = float(ds.attrs["a"])
+    p = scene(ds)["particles"]
+    weight = 4.0 / 3.0 * np.pi * a**3 * (p["density_ratio"] - 1.0) * float(np.linalg.norm(p["gravity"]))
+    win = window(ds) if win is None else win
+    z = ds.position.sel(component="z").values[win.values]
+    F = ds.force.values[win.values]
+    return np.concatenate([F[i, top_spheres(z[i], n_top)] for i in range(len(z))]) / weight
+
+
+def exceedance(values: np.ndarray, threshold: float = 1.0) -> float:
+    """Probability that a value exceeds the threshold (Fig. 18: P(F* > 1))."""
+    v = np.asarray(values, dtype=float)
+    return float((v > threshold).mean()) if v.size else float("nan")

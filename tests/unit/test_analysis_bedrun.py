@@ -1,0 +1,86 @@
+"""analysis/bedrun.py on synthetic datasets with known answers."""
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from analysis import bedrun
+
+A, NU, NZ, G, RR = 3.0, 0.1, 60, 2e-5, 4.0
+
+
+def synthetic(gamma=1.5e-3, n=100, times=(0, 100, 200, 300), seed=0):
+    rng = np.random.default_rng(seed)
+    z = np.arange(NZ) + 0.5
+    nt = len(times)
+    # interstitial profile: linear above z = 30 (slope gamma), noise inside the bed
+    ux = np.where(z > 30, gamma * (z - 30), 1e-5 * rng.random(NZ))
+    pos = rng.random((nt, n, 3)) * [60, 30, 0]
+    pos[..., 2] = np.linspace(3, 30, n)[None, :] + 0.01 * rng.standard_normal((nt, n))
+    vel = np.zeros((nt, n, 3))
+    vel[..., 0] = 2e-4
+    fixed = np.zeros(n, np.int8)
+    fixed[:10] = 1
+    vel[:, :10] = 0
+    force = np.zeros((nt, n, 3))
+    force[..., 2] = np.linspace(0, 2, n) * (4 / 3 * np.pi * A**3 * (RR - 1) * G)
+    phi = np.where(z < 30, 0.55, 0.0)
+    scene = {"particles": {"gravity": [0, 0, -G], "density_ratio": RR}}
+    ds = xr.Dataset(
+        {"ux_interstitial": (("time", "z"), np.tile(ux, (nt, 1))),
+         "phi": (("time", "z"), np.tile(phi, (nt, 1))),
+         "solids_flux": (("time", "z"), np.tile(phi * 1e-4, (nt, 1))),
+         "phi_omega_y": (("time", "z"), np.zeros((nt, NZ))),
+         "bed_height": (("time",), np.full(nt, 27.0 - A)),
+         "position": (("time", "particle", "component"), pos),
+         "velocity": (("time", "particle", "component"), vel),
+         "force": (("time", "particle", "component"), force),
+         "fixed": (("particle",), fixed)},
+        coords={"time": np.array(times), "z": z, "component": ["x", "y", "z"], "particle": np.arange(n)},
+        attrs={"a": A, "nu": NU, "H": float(NZ), "average_from": 100, "scene": yaml.safe_dump(scene)})
+    return ds
+
+
+def test_shear_numbers_from_the_linear_part_above_the_bed():
+    ds = synthetic(gamma=1.5e-3)
+    r = bedrun.shear_numbers(ds)
+    assert r["gamma0"] == pytest.approx(1.5e-3, rel=1e-9)
+    assert r["Re"] == pytest.approx(1.5e-3 * A * A / NU)
+    assert r["theta"] == pytest.approx(NU * 1.5e-3 / (G * (RR - 1) * 2 * A))
+    with pytest.raises(ValueError):
+        bedrun.fit_slope(ds.z, ds.ux_interstitial[0], 100, 200)
+
+
+def test_bed_height_roughness_and_kinetic_energy():
+    ds = synthetic()
+    r = bedrun.bed_height_roughness(ds, n_top=44)
+    z_top = np.linspace(3, 30, 100)[-44:] / A
+    assert r["bed_height"] == pytest.approx(z_top.mean(), abs=1e-3)
+    assert r["z_rms"] == pytest.approx(z_top.std(), abs=1e-3)
+    k = bedrun.kinetic_energy(ds, gamma0=1e-3)
+    assert k["mean"] == pytest.approx(0.5 * (2e-4) ** 2 / (A * 1e-3) ** 2)  # mobile spheres only
+    assert k["std"] == pytest.approx(0, abs=1e-15) and k["total_mean"] == pytest.approx(100 * k["mean"])
+
+
+def test_profiles_solids_velocity_and_flux():
+    ds = synthetic()
+    p = bedrun.mean_profiles(ds)
+    inside = p["z"] < 30
+    assert np.allclose(p["u_solids"][inside], 1e-4)  # flux / phi
+    assert np.all(np.isnan(p["u_solids"][~inside]))  # phi = 0 < 0.025: not shown
+    # phi' = sum(phi u_px dz) / (gamma0 a^2) = 30 cells * 0.55e-4 / (1e-3 * 9)
+    assert bedrun.solids_flow_rate(ds, 1e-3) == pytest.approx(30 * 0.55e-4 / (1e-3 * 9))
+
+
+def test_velocity_pdf_cutoff_and_force_exceedance():
+    Us = 1e-3
+    u = np.concatenate([np.full(50, 0.01 * Us), np.full(50, 0.5 * Us)])
+    pdf, edges, mean = bedrun.velocity_pdf(u, Us)
+    assert mean == pytest.approx(0.5)  # the resting half is below 0.02 U_s and left out
+    assert (pdf * np.diff(edges)).sum() == pytest.approx(1.0)
+    ds = synthetic()
+    Fs = bedrun.force_star(ds, n_top=44)
+    assert Fs.shape == (3 * 44, 3)  # three samples in the window
+    # the top 44 of 100 spheres carry F*_z from 2 * 56/99 to 2
+    assert bedrun.exceedance(Fs[:, 2]) == pytest.approx(np.mean(np.linspace(0, 2, 100)[-44:] > 1))
+    assert bedrun.stokes_velocity(G, RR, A, NU) == pytest.approx(2 / 9 * 3 * G * 9 / NU)
