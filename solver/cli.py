@@ -117,7 +117,11 @@ def cmd_case(args) -> int:
         print(dump_scene(scene), end="")
         return 0
     args.scene, args.checkpoint = scene, None
-    args.attrs = {"case": args.case, "profile": args.profile, "bed": bed}
+    from .cases import get, load_cases
+
+    c = get(args.case, load_cases(), "case")
+    args.attrs = {"case": c.get("same_as", args.case), "profile": args.profile, "bed": bed,
+                  "theta_target": c["theta"], "Re_target": c["Re"]}
     return cmd_run(args)
 
 

@@ -20,3 +20,8 @@ def run_shipped(name, *overrides):
     from solver.simulation import run_scene
 
     return run_scene(load_scene(name, list(overrides)), progress=False)
+
+
+def pytest_addoption(parser):
+    parser.addoption("--results", default=None,
+                     help="results/<profile> of a finished workflow run: check its numbers against the paper's")

@@ -1,4 +1,7 @@
 """The book builds offline with warnings as errors, loads nothing remote; the DAG is sound."""
+import csv
+import json
+import os
 import re
 import subprocess
 import sys
@@ -25,9 +28,42 @@ def test_book_builds_offline(tmp_path):
     assert len(re.findall(r"<img", (html / "fluid.html").read_text())) >= 3
 
 
-def test_snakemake_dry_run_lists_the_validation_scenes():
-    r = subprocess.run([str(BIN / "snakemake"), "-n", "-c1", "--quiet", "rules"], cwd=ROOT,
-                       capture_output=True, text=True, timeout=300)
+def _snakemake(*args, timeout=300):
+    # the rules call `python`: the one running the tests, whatever PATH says
+    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
+    return subprocess.run([str(BIN / "snakemake"), *args], cwd=ROOT, capture_output=True, text=True, timeout=timeout,
+                          env=env)
+
+
+def test_dry_run_of_figures_lists_every_figure_and_case():
+    """`snakemake figures` (the README's main job) plans every figure of the paper, every case
+    run once (entries `same_as` another case reuse its run) and one bed per seed and layer count."""
+    r = _snakemake("-n", "-c1", "figures")
     assert r.returncode == 0, r.stderr[-2000:]
     out = r.stdout + r.stderr
-    assert "scene" in out and "book" in out
+    figs = set(re.findall(r"results/quick/figures/fig(\d\d)\.png", out))
+    assert figs == {f"{n:02d}" for n in range(1, 19)}
+    counts = dict(re.findall(r"^(\w+)\s+(\d+)$", out, re.M))
+    assert counts["figure"] == "18" and counts["case"] == "52" and counts["bed"] == "4"
+
+
+def test_config_is_validated_with_a_clear_message():
+    r = _snakemake("-n", "-c1", "figures", "--config", "profile=fast")
+    assert r.returncode != 0 and "profile" in (r.stdout + r.stderr)
+
+
+def test_smoke_pipeline_end_to_end(tmp_path):
+    """A bed, three cases at the smoke profile, the figures that need only them, and their
+    numbers: the whole DAG on a subset (about a minute)."""
+    r = _snakemake("-c2", "figures", "numbers", "--config", "profile=smoke", "cases=[A,B,C]",
+                   f"results={tmp_path}", timeout=1200)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    figs = tmp_path / "smoke" / "figures"
+    for n in (1, 2, 3, 4, 5):
+        for ext in ("png", "pdf", "json"):
+            assert (figs / f"fig{n:02d}.{ext}").stat().st_size > 0
+    meta = json.loads((figs / "fig02.json").read_text())
+    assert meta["rule"] == "figure" and "A" in meta["inputs"] and meta["caption"]
+    rows = list(csv.DictReader(open(tmp_path / "smoke" / "numbers.csv")))
+    ours = {(r["quantity"], r["case"]): r["ours"] for r in rows}
+    assert float(ours[("Re", "B")]) > 0 and float(ours[("theta", "C")]) > 0

@@ -1,0 +1,32 @@
+"""python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv"""
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import xarray as xr
+
+from .numbers import case_numbers, load_case_numbers, numbers_table, write_table
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m analysis")
+    sub = p.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("case", help="the numbers of one case dataset, as JSON")
+    c.add_argument("dataset")
+    c.add_argument("-o", "--output", required=True)
+    n = sub.add_parser("numbers", help="our numbers beside the paper's, as CSV")
+    n.add_argument("inputs", nargs="+", help="per-case JSON files (named CASE.json)")
+    n.add_argument("-o", "--output", required=True)
+    args = p.parse_args(argv)
+    if args.command == "case":
+        with xr.open_dataset(args.dataset) as ds:
+            Path(args.output).parent.mkdir(parents=True, exist_ok=True)
+            Path(args.output).write_text(json.dumps(case_numbers(ds.load()), indent=1))
+        return 0
+    write_table(numbers_table(load_case_numbers(args.inputs)), args.output)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,22 @@
+"""Fig. 2 of Derksen (2011): Average solids volume fraction (left) and interstitial streamwise liquid velocity (right) against z for the reference cases A, B and C."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .. import bedrun
+from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+
+NUMBER = 2
+CASES = ['A', 'B', 'C']
+CAPTION = 'Average solids volume fraction (left) and interstitial streamwise liquid velocity (right) against z for the reference cases A, B and C.'
+
+
+def make(paths: dict, prefix) -> None:
+    plt = _plt()
+    data = open_cases({c: paths[c] for c in CASES})
+
+    fig = profile_panels(plt, data, ["phi", "ux_interstitial"], [r"$\phi$", r"$\langle u_x\rangle/(\dot\gamma_0 a)$"])
+    save(fig, prefix, NUMBER, CAPTION, paths, __name__)
+    plt.close(fig)

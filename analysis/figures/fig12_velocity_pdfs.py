@@ -1,0 +1,31 @@
+"""Fig. 12 of Derksen (2011): PDFs of streamwise particle velocity u_px/U_s for three Shields numbers, Re about 0.12; velocities below 0.02 U_s left out."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .. import bedrun
+from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+
+NUMBER = 12
+CASES = ['S_Re0p12_rr4_th0p15', 'B', 'C']
+CAPTION = 'PDFs of streamwise particle velocity u_px/U_s for three Shields numbers, Re about 0.12; velocities below 0.02 U_s left out.'
+
+
+def make(paths: dict, prefix) -> None:
+    plt = _plt()
+    data = open_cases({c: paths[c] for c in CASES})
+
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    for name, ds in data.items():
+        a, nu = float(ds.attrs["a"]), float(ds.attrs["nu"])
+        p = bedrun.scene(ds)["particles"]
+        Us = bedrun.stokes_velocity(float(np.linalg.norm(p["gravity"])), p["density_ratio"], a, nu)
+        mob = ds.fixed.values == 0
+        win = bedrun.window(ds).values
+        pdf, edges, mean = bedrun.velocity_pdf(ds.velocity.values[win][:, mob, 0], Us)
+        ax.plot(0.5 * (edges[1:] + edges[:-1]), pdf, label=f"{label(name, ds)}, mean {mean:.2f}")
+    ax.set_xlabel(r"$u_{px}/U_s$"); ax.set_ylabel("PDF"); ax.set_yscale("log"); ax.legend(fontsize=6)
+    save(fig, prefix, NUMBER, CAPTION, paths, __name__)
+    plt.close(fig)

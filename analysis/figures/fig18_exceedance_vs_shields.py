@@ -1,0 +1,31 @@
+"""Fig. 18 of Derksen (2011): Probability of F_h* > 1 on top-layer spheres against the Shields number, Re about 0.12, for the x and z components."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .. import bedrun
+from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+
+NUMBER = 18
+CASES = ['S_Re0p12_rr4_th0p05', 'S_Re0p12_rr4_th0p1', 'S_Re0p12_rr4_th0p15', 'S_Re0p12_rr4_th0p2', 'S_Re0p12_rr4_th0p3', 'S_Re0p12_rr4_th0p42', 'S_Re0p12_rr4_th0p64', 'S_Re0p12_rr4_th0p8']
+CAPTION = 'Probability of F_h* > 1 on top-layer spheres against the Shields number, Re about 0.12, for the x and z components.'
+
+
+def make(paths: dict, prefix) -> None:
+    plt = _plt()
+    data = open_cases({c: paths[c] for c in CASES})
+
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    pts = []
+    for name, ds in data.items():
+        Fs = bedrun.force_star(ds)
+        pts.append((bedrun.shear_numbers(ds)["theta"], bedrun.exceedance(Fs[:, 0]), bedrun.exceedance(Fs[:, 2])))
+    pts.sort()
+    th = [p[0] for p in pts]
+    ax.plot(th, [p[1] for p in pts], "o-", label=r"$P(F^*_x > 1)$")
+    ax.plot(th, [p[2] for p in pts], "s-", label=r"$P(F^*_z > 1)$")
+    ax.set_xlabel(r"$\theta$"); ax.set_ylabel("probability"); ax.legend()
+    save(fig, prefix, NUMBER, CAPTION, paths, __name__)
+    plt.close(fig)
