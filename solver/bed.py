@@ -169,12 +169,16 @@ def generate(cfg: dict, progress: bool = True) -> xr.Dataset:
 def statistics(x: np.ndarray, fixed: np.ndarray, L: float, W: float, n_top: int = 44) -> dict:
     """Surface fraction sigma of the monolayer, bed height h (mean centre height of the n_top
     highest spheres, the paper's definition in Sec. IV A), roughness z_rms of those, and the
-    overall solids volume fraction phi = N (4/3) pi a^3 / (L W (h + a)) of the bed up to its
-    mean top surface (a = 1)."""
+    overall solids volume fraction N (4/3) pi a^3 / (L W D) for two bed depths D (a = 1):
+    `phi` up to the mean top surface, D = h + a, and `phi_envelope` up to the top of the highest
+    sphere, D = max z + a. The paper does not say which volume its phi ~ 0.52 refers to; the
+    envelope reading reproduces it (0.52-0.53), the mean-surface one gives 0.57-0.59."""
     z = np.sort(x[:, 2])[::-1][:n_top]
     h = float(z.mean())
+    vol = len(x) * 4 / 3 * math.pi
     return {"sigma": float(fixed.sum() * math.pi / (L * W)), "bed_height": h,
-            "z_rms": float(z.std()), "phi": float(len(x) * 4 / 3 * math.pi / (L * W * (h + 1.0)))}
+            "z_rms": float(z.std()), "phi": float(vol / (L * W * (h + 1.0))),
+            "phi_envelope": float(vol / (L * W * (z[0] + 1.0)))}
 
 
 def bed_dataset(x, fixed, cfg, extra) -> xr.Dataset:

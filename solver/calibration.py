@@ -66,12 +66,16 @@ def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spaci
 
 
 def measure_quasi_steady(a_g, L, a_expected, nu=0.1, kernel="roma3", dtype="float64", iterations=3,
-                         spacing=0.7, g=1e-6, relax_times=2.0):
+                         spacing=0.7, re_p=0.01, relax_times=8.0):
     """Hydrodynamic radius from the IBM force and the box-mean velocity after relax_times viscous
     times L^2 / (4 pi^2 nu), starting from the uniform velocity that the drag of a sphere of
-    radius a_expected implies (see the module docstring)."""
+    radius a_expected implies (see the module docstring). The body force is chosen for the
+    particle Reynolds number U a / nu = re_p: creeping flow in any box (a fixed force would give
+    U ~ L^3, Re_p ~ 1 at L = 64, and an Oseen-type drag increase of several per cent)."""
+    K0 = float(analytic.sangani_acrivos_K(2 * a_expected / L))
+    U0 = re_p * nu / a_expected
+    g = U0 * 6 * math.pi * nu * a_expected * K0 / L**3
     fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True)
-    U0 = g * L**3 / (6 * math.pi * nu * a_expected * float(analytic.sangani_acrivos_K(2 * a_expected / L)))
     u = np.zeros((3, L, L, L))
     c = np.arange(L) + 0.5 - L / 2.0
     r2 = c[:, None, None] ** 2 + c[None, :, None] ** 2 + c[None, None, :] ** 2

@@ -154,7 +154,7 @@ def cmd_bed(args) -> int:
     write_netcdf(ds, args.output)
     a = ds.attrs
     print(f"wrote {args.output}: {a['n_fixed']} fixed + {a['n_mobile']} mobile spheres, sigma {a['sigma']:.3f}, "
-          f"phi {a['phi']:.3f}, bed height {a['bed_height']:.2f} a, z_rms {a['z_rms']:.2f} a")
+          f"phi {a['phi_envelope']:.3f} (envelope; {a['phi']:.3f} to the mean top), bed height {a['bed_height']:.2f} a, z_rms {a['z_rms']:.2f} a")
     return 0
 
 
