@@ -157,6 +157,8 @@ rule numbers:
 
 
 rule book:
+    # the method chapters run their own small scenes; the results chapter shows whatever
+    # results/<profile>/figures and numbers.csv exist (it does not trigger the simulations)
     input:
         pages=sorted(str(p) for p in Path("book").glob("*.md")),
         toc="book/_toc.yml",

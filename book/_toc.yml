@@ -5,3 +5,4 @@ chapters:
   - file: ibm
   - file: particles
   - file: coupled
+  - file: results

@@ -153,7 +153,8 @@ def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
         start, partners = build_neighbours(x, fixed, 2 * a + 0.2 * a, box[0], box[1])
         force[:] = 0
         lubricate(x, v, fixed, a, mass, 1.0, 0.1, 0.2 * a, 2e-4 * a, 1.0, box[0], box[1], start, partners, force)
-        return advance(x, v, w, fixed, a, 1.0, box, 1.0, 0.1, v_elastic=0.0, walls=(True, True))
+        return advance(x, v, w, fixed, a, 1.0, box, 1.0, 0.1, v_elastic=0.0, walls=(True, True),
+                       neighbours=(start, partners, 2.2 * a))
 
     for _ in range(20):
         one_step()

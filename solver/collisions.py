@@ -386,11 +386,14 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
 
 
 def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic=0.0, max_collisions=10**6,
-            walls=(True, False)):
+            walls=(True, False), neighbours=None):
     """Move all spheres over dt with event-driven collisions, in place.
 
     box = (Lx, Ly, H): periodic in x and y; a bottom wall at z = 0 and a top wall at z = H when
-    walls = (bottom, top) says so. Returns the number of collisions processed.
+    walls = (bottom, top) says so. neighbours = (start, partners, cutoff): a candidate list of
+    the present positions built by build_neighbours with that cutoff (the lubrication's), used
+    instead of building one when its margin beyond 2a covers the skin. Returns the number of
+    collisions processed.
     """
     Lx, Ly, H = (float(b) for b in box)
     zlo = 0.0 if walls[0] else -np.inf
@@ -403,7 +406,12 @@ def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic=0.0, max_collisions=10*
         # relative displacement within the step stays below the skin if speeds stay below
         # skin / (2 dt); the skin adapts to the fastest sphere
         skin = max(0.1 * a, 4.0 * vmax * dt)
-        start, partners = build_neighbours(x, fixed, 2 * a + skin, Lx, Ly)
+        if neighbours is not None and neighbours[2] - 2 * a >= skin:
+            start, partners, cut = neighbours
+            skin = cut - 2 * a
+        else:
+            start, partners = build_neighbours(x, fixed, 2 * a + skin, Lx, Ly)
+        neighbours = None  # a rebuild after a speed-up starts from the new positions
         t_now, n, code = _event_loop(x, v, w, fixed, float(a), Lx, Ly, zlo, zhi, float(dt), float(e),
                                      float(mu), float(v_elastic), int(max_collisions - total),
                                      start, partners, skin / (2 * dt), t_now)

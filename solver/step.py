@@ -28,6 +28,7 @@ class Step:
         self.ibm = None
         self.collisions = self.lubrication = None
         self.n_collisions = 0
+        self._pairs = None
         self.residual = None
         self.models = ["fluid"] + (["walls"] if scene["boundaries"]["z"] == "walls" else [])
         if p:
@@ -94,7 +95,9 @@ class Step:
         a = sp.a
         fixed = ~sp.free
         Lx, Ly = sp.box[0], sp.box[1]
-        start, partners = build_neighbours(sp.x, fixed, a * (2.0 + lub["delta"]), Lx, Ly)
+        cutoff = a * (2.0 + lub["delta"])
+        start, partners = build_neighbours(sp.x, fixed, cutoff, Lx, Ly)
+        self._pairs = (start, partners, cutoff)  # the collisions reuse it (same positions)
         self.F_lub[:] = 0.0
         # the excess mass m_e is the inertia every non-hydrodynamic force acts on (particles.py)
         apply(sp.x, sp.v, fixed, a, sp.m_eff, 1.0, self.fluid.nu, lub["delta"] * a, lub["eps"] * a, 1.0,
@@ -104,7 +107,8 @@ class Step:
         from .collisions import advance
 
         sp, c = self.spheres, self.collisions
+        pairs, self._pairs = self._pairs, None
         self.n_collisions = advance(sp.x, sp.v, sp.w, ~sp.free, sp.a, 1.0, sp.box, c["restitution"],
                                     c["friction"], v_elastic=c["v_elastic"], max_collisions=c["max_per_step"],
-                                    walls=(True, True))
+                                    walls=(True, True), neighbours=pairs)
         sp.wrap()
