@@ -56,7 +56,7 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
     """Rows for every published number we can regenerate from the per-case numbers."""
     P = yaml.safe_load(Path(paper_path).read_text())
     rows = []
-    get = lambda c, k: per_case[c][k] if c in per_case else None  # noqa: E731
+    get = lambda c, k: per_case.get(c, {}).get(k)  # noqa: E731
     for c, v in P["cases"].items():
         for q in ("Re", "theta"):
             if q in v:
@@ -76,13 +76,14 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
     c15 = "S_Re0p12_rr4_th0p15"
     rows.append(_row("mean_ux_over_Us", c15, f12["mean_ux_over_Us_theta_0p15"]["simulation"], get(c15, "mean_ux_over_Us"),
                      "Sec. IV C text (Fig. 12)"))
-    if c15 in per_case:
-        drop = 1 - per_case[c15]["mean_ux_over_Us_half_cutoff"] / per_case[c15]["mean_ux_over_Us"]
-        rows.append(_row("halving_cutoff_lowers_mean_by", c15, f12["halving_cutoff_lowers_mean_by"], drop,
-                         "Sec. IV C text (Fig. 12)"))
+    drop = None
+    if get(c15, "mean_ux_over_Us") and get(c15, "mean_ux_over_Us_half_cutoff") is not None:
+        drop = 1 - get(c15, "mean_ux_over_Us_half_cutoff") / get(c15, "mean_ux_over_Us")
+    rows.append(_row("halving_cutoff_lowers_mean_by", c15, f12["halving_cutoff_lowers_mean_by"], drop,
+                     "Sec. IV C text (Fig. 12)"))
     sw = P["shields_sweeps"]
     a, b = "S_Re0p37_rr4_th0p8", "S_Re0p04_rr4_th0p8"
-    ratio = (get(a, "solids_flow_rate") / get(b, "solids_flow_rate")) if (a in per_case and b in per_case) else None
+    ratio = get(a, "solids_flow_rate") / get(b, "solids_flow_rate") if get(a, "solids_flow_rate") and get(b, "solids_flow_rate") else None
     rows.append(_row("flux_ratio_theta_0p8_Re_0p37_over_Re_0p04", "sweep", sw["flux_ratio_theta_0p8_Re_0p37_over_Re_0p04"],
                      ratio, "Sec. IV C text (Fig. 14)"))
     lo, hi = critical_interval(per_case)

@@ -28,6 +28,9 @@ CY = _CY.copy()
 CZ = _CZ.copy()
 OPP = _OPP.copy()
 W = _W.copy()
+CXF = CX.astype(np.float64)
+CYF = CY.astype(np.float64)
+CZF = CZ.astype(np.float64)
 # z-planes per spreading chunk: fixed, so the summation order does not depend on the threads
 CHUNK_PLANES = 6
 
@@ -150,12 +153,11 @@ def velocity_at_marked(h, mask, z_periodic, uwall, g, u_out):
     """u* = (sum_q c_q f_q + g/2) / rho at the marked nodes, from the populations the next
     stream will deliver there (the row gather of the stream-collide, with halfway bounce-back
     and Ladd's moving-wall term; h stores f - w). The boundary force is not included: u* is the
-    velocity the direct forcing corrects. Each row is computed between its first and last
-    marked node, in vectorizable loops; rows without a mark are skipped."""
+    velocity the direct forcing corrects. Rows without a mark are skipped; a marked row is
+    gathered (contiguous copies) and summed at its marked nodes only."""
     nq, nz, ny, nx = h.shape
     for k in prange(nz):
         buf = np.empty((nq, nx), dtype=h.dtype)
-        acc = np.empty((4, nx))
         for j in range(ny):
             lo = nx
             hi = -1
@@ -166,27 +168,25 @@ def velocity_at_marked(h, mask, z_periodic, uwall, g, u_out):
             if hi < 0:
                 continue
             _gather_row(h, k, j, buf, z_periodic, uwall)
+            # the 19 populations of a node summed in registers (accumulating into row arrays
+            # instead costs 8 memory operations per population)
             for i in range(lo, hi + 1):
-                acc[0, i] = 0.0
-                acc[1, i] = 0.0
-                acc[2, i] = 0.0
-                acc[3, i] = 0.0
-            for q in range(nq):
-                cx = float(CX[q])
-                cy = float(CY[q])
-                cz = float(CZ[q])
-                b = buf[q]
-                for i in range(lo, hi + 1):
-                    f = b[i]
-                    acc[0, i] += f
-                    acc[1, i] += cx * f
-                    acc[2, i] += cy * f
-                    acc[3, i] += cz * f
-            for i in range(lo, hi + 1):
-                inv = 1.0 / (1.0 + acc[0, i])
-                u_out[0, k, j, i] = (acc[1, i] + 0.5 * g[0]) * inv
-                u_out[1, k, j, i] = (acc[2, i] + 0.5 * g[1]) * inv
-                u_out[2, k, j, i] = (acc[3, i] + 0.5 * g[2]) * inv
+                if not mask[k, j, i]:
+                    continue
+                drho = 0.0
+                jx = 0.0
+                jy = 0.0
+                jz = 0.0
+                for q in range(nq):
+                    f = buf[q, i]
+                    drho += f
+                    jx += CXF[q] * f
+                    jy += CYF[q] * f
+                    jz += CZF[q] * f
+                inv = 1.0 / (1.0 + drho)
+                u_out[0, k, j, i] = (jx + 0.5 * g[0]) * inv
+                u_out[1, k, j, i] = (jy + 0.5 * g[1]) * inv
+                u_out[2, k, j, i] = (jz + 0.5 * g[2]) * inv
 
 
 @njit(cache=True, inline="always")

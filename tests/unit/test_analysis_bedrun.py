@@ -84,3 +84,21 @@ def test_velocity_pdf_cutoff_and_force_exceedance():
     # the top 44 of 100 spheres carry F*_z from 2 * 56/99 to 2
     assert bedrun.exceedance(Fs[:, 2]) == pytest.approx(np.mean(np.linspace(0, 2, 100)[-44:] > 1))
     assert bedrun.stokes_velocity(G, RR, A, NU) == pytest.approx(2 / 9 * 3 * G * 9 / NU)
+
+
+def test_numbers_table_and_critical_interval():
+    """Rows pair the paper's values with ours; the critical interval is where the Re 0.12 sweep's
+    solids flow rate rises most between neighbouring Shields numbers."""
+    from analysis.numbers import critical_interval, numbers_table
+
+    sweep = {f"S_Re0p12_rr4_th{t}": {"theta": th, "solids_flow_rate": q}
+             for t, th, q in (("0p05", 0.05, 1e-6), ("0p1", 0.10, 2e-6), ("0p15", 0.15, 1e-3), ("0p2", 0.2, 3e-3))}
+    assert critical_interval(sweep) == (0.10, 0.15)
+    per_case = {"B": {"Re": 0.122 * 1.1, "theta": 0.204, "k_star_mean": 6.48e-4, "k_star_std": 5.19e-4,
+                      "total_k_star_mean": 0.185, "total_k_star_rms": 0.148, "solids_flow_rate": 0.0326, "z_rms": 0.47},
+                **sweep}
+    rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case)}
+    assert rows[("Re", "B")]["relative_difference"] == pytest.approx(0.1)
+    assert rows[("theta", "B")]["relative_difference"] == pytest.approx(0.0)
+    assert rows[("critical_theta_low", "sweep Re 0.12")]["ours"] == 0.10
+    assert rows[("Re", "A")]["ours"] is None  # not run: no number, no difference
