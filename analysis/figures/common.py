@@ -75,3 +75,55 @@ def profile_panels(plt, data, keys, xlabels, names=None):
 def timeseries(ds, name):
     t = ds.time.values * gamma0(ds)
     return t, np.asarray(ds.bed_height) / float(ds.attrs["a"]), bedrun.kinetic_energy(ds, gamma0(ds))["k_star"]
+
+
+FLUX_PROFILES = (["phi", "ux_interstitial", "solids_flux"],
+                 [r"$\phi$", r"$\langle u_x\rangle/(\dot\gamma_0 a)$", r"$\phi u_{px}/(\dot\gamma_0 a)$"])
+
+
+def timeseries_figure(plt, data, total: bool = False):
+    """Bed height (top) and <k_p*> (bottom; n_p <k_p*> when total) against t gamma0 (Figs. 5-7)."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(5, 4.6), sharex=True)
+    for name, ds in data.items():
+        t, h, k = timeseries(ds, name)
+        ax1.plot(t, h, label=name)
+        ax2.plot(t, ds.particle.size * k if total else k, label=name)
+    ax1.set_ylabel("bed height / a")
+    ax2.set_ylabel(r"$n_p\langle k_p^*\rangle$" if total else r"$\langle k_p^*\rangle$")
+    ax2.set_xlabel(r"$t\dot\gamma_0$")
+    ax2.set_yscale("log")
+    ax1.legend()
+    return fig
+
+
+def velocities_figure(plt, data):
+    """Liquid (lines) and solids (dots, where phi > 0.025) velocity profiles (Figs. 11, 13)."""
+    fig, ax = plt.subplots(figsize=(4.5, 3.6))
+    for k, (name, ds) in enumerate(data.items()):
+        p = bedrun.mean_profiles(ds)
+        a, g0 = float(ds.attrs["a"]), gamma0(ds)
+        ax.plot(p["ux_interstitial"] / (a * g0), z_over_a(ds), color=f"C{k}", label=name + " liquid")
+        ax.plot(p["u_solids"] / (a * g0), z_over_a(ds), "o", ms=2, color=f"C{k}", label=name + " solids")
+    ax.set_xlabel(r"velocity $/(\dot\gamma_0 a)$")
+    ax.set_ylabel("z/a")
+    ax.legend(fontsize=6)
+    return fig
+
+
+def sweep_figure(plt, data, series_of, x_of, xlabel):
+    """Solids flow rate phi' against x_of(numbers) in series named by series_of(dataset)
+    (Figs. 14, 15); log-log, zero fluxes drawn at 1e-6."""
+    fig, ax = plt.subplots(figsize=(4.8, 3.6))
+    series = {}
+    for ds in data.values():
+        s = bedrun.shear_numbers(ds)
+        series.setdefault(series_of(ds), []).append((x_of(s), bedrun.solids_flow_rate(ds, s["gamma0"])))
+    for key, pts in sorted(series.items()):
+        pts.sort()
+        ax.plot([p[0] for p in pts], [max(p[1], 1e-6) for p in pts], "o-", label=key)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(r"$\phi'/(\dot\gamma_0 a^2)$")
+    ax.legend(fontsize=6)
+    return fig

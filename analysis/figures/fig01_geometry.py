@@ -5,8 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import save, plt as _plt
 
 NUMBER = 1
 CASES = []
@@ -15,7 +14,6 @@ CAPTION = 'Flow geometry and coordinate system: spheres on the flat bottom wall,
 
 def make(paths: dict, prefix) -> None:
     plt = _plt()
-    data = open_cases({c: paths[c] for c in CASES})
 
     import yaml
     from matplotlib.patches import Circle, Rectangle

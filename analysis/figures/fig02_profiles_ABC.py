@@ -1,12 +1,7 @@
 """Fig. 2 of Derksen (2011): Average solids volume fraction (left) and interstitial streamwise liquid velocity (right) against z for the reference cases A, B and C."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import open_cases, profile_panels, save, plt as _plt
 
 NUMBER = 2
 CASES = ['A', 'B', 'C']

@@ -1,12 +1,9 @@
 """Fig. 3 of Derksen (2011): Single realizations of the beds A, B and C, spheres coloured by |u_p|/(a gamma0): red >= 0.1, green 0.01-0.1, blue below 0.01."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import gamma0, open_cases, save, plt as _plt
 
 NUMBER = 3
 CASES = ['A', 'B', 'C']

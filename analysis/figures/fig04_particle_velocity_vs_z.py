@@ -1,12 +1,7 @@
 """Fig. 4 of Derksen (2011): Individual particle velocities (left: x-component, right: z-component) against the z-location of the particle; the last three samples of each case."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import gamma0, open_cases, save, plt as _plt
 
 NUMBER = 4
 CASES = ['A', 'B', 'C']

@@ -1,12 +1,7 @@
 """Fig. 7 of Derksen (2011): Total kinetic energy n_p <k_p*> of the spheres for beds one layer shallower (B-) and deeper (B+) than B."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import open_cases, save, timeseries_figure, plt as _plt
 
 NUMBER = 7
 CASES = ['B_minus', 'B', 'B_plus']
@@ -16,13 +11,6 @@ CAPTION = 'Total kinetic energy n_p <k_p*> of the spheres for beds one layer sha
 def make(paths: dict, prefix) -> None:
     plt = _plt()
     data = open_cases({c: paths[c] for c in CASES})
-
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(5, 4.6), sharex=True)
-    for name, ds in data.items():
-        t, h, k = timeseries(ds, name)
-        ax1.plot(t, h, label=name)
-        ax2.plot(t, ds.particle.size * k, label=name)
-    ax1.set_ylabel("bed height / a"); ax2.set_ylabel(r"$n_p\langle k_p^*\rangle$"); ax2.set_xlabel(r"$t\dot\gamma_0$")
-    ax2.set_yscale("log"); ax1.legend()
+    fig = timeseries_figure(plt, data, total=True)
     save(fig, prefix, NUMBER, CAPTION, paths, __name__)
     plt.close(fig)

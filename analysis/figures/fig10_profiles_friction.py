@@ -1,12 +1,7 @@
 """Fig. 10 of Derksen (2011): Solids volume fraction, solids flux and phi-weighted y-angular velocity for friction coefficients mu = 0, 0.1, 0.4 and infinity (case C)."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import open_cases, profile_panels, save, plt as _plt
 
 NUMBER = 10
 CASES = ['C_mu0', 'C', 'C_mu0p4', 'C_muinf']

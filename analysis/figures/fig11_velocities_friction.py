@@ -1,12 +1,7 @@
 """Fig. 11 of Derksen (2011): Average solids and liquid velocity for four friction variants of case C; solids velocity shown where phi > 0.025."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import open_cases, save, velocities_figure, plt as _plt
 
 NUMBER = 11
 CASES = ['C_mu0', 'C', 'C_mu0p4', 'C_muinf']
@@ -16,13 +11,6 @@ CAPTION = 'Average solids and liquid velocity for four friction variants of case
 def make(paths: dict, prefix) -> None:
     plt = _plt()
     data = open_cases({c: paths[c] for c in CASES})
-
-    fig, ax = plt.subplots(figsize=(4.5, 3.6))
-    for k, (name, ds) in enumerate(data.items()):
-        p = bedrun.mean_profiles(ds)
-        a, g0 = float(ds.attrs["a"]), gamma0(ds)
-        ax.plot(p["ux_interstitial"] / (a * g0), z_over_a(ds), color=f"C{k}", label=name + " liquid")
-        ax.plot(p["u_solids"] / (a * g0), z_over_a(ds), "o", ms=2, color=f"C{k}", label=name + " solids")
-    ax.set_xlabel(r"velocity $/(\dot\gamma_0 a)$"); ax.set_ylabel("z/a"); ax.legend(fontsize=6)
+    fig = velocities_figure(plt, data)
     save(fig, prefix, NUMBER, CAPTION, paths, __name__)
     plt.close(fig)

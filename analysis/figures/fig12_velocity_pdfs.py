@@ -1,12 +1,10 @@
 """Fig. 12 of Derksen (2011): PDFs of streamwise particle velocity u_px/U_s for three Shields numbers, Re about 0.12; velocities below 0.02 U_s left out."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
 from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import label, open_cases, save, plt as _plt
 
 NUMBER = 12
 CASES = ['S_Re0p12_rr4_th0p15', 'B', 'C']

@@ -1,12 +1,9 @@
 """Fig. 16 of Derksen (2011): Cross sections through the beds: pressure in the liquid on the mid y-plane with sphere velocities (thin) and hydrodynamic forces (thick) of the spheres near the plane."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import label, open_cases, save, z_over_a, plt as _plt
 
 NUMBER = 16
 CASES = ['A', 'B', 'C', 'S_Re0p12_rr4_th0p64']

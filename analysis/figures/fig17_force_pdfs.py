@@ -1,12 +1,10 @@
 """Fig. 17 of Derksen (2011): PDFs of the resolved hydrodynamic force F* = F_h / ((4/3) pi a^3 (rho_p - rho) g) on the top layer of spheres for several Shields numbers, Re about 0.12 (x left, z right)."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
 from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import label, open_cases, save, plt as _plt
 
 NUMBER = 17
 CASES = ['S_Re0p12_rr4_th0p05', 'A', 'S_Re0p12_rr4_th0p15', 'B', 'C', 'S_Re0p12_rr4_th0p64']

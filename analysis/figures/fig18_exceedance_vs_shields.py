@@ -1,12 +1,8 @@
 """Fig. 18 of Derksen (2011): Probability of F_h* > 1 on top-layer spheres against the Shields number, Re about 0.12, for the x and z components."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
 from .. import bedrun
-from .common import gamma0, label, open_cases, plt as _plt, profile_panels, save, timeseries, z_over_a  # noqa: F401
+from .common import open_cases, save, plt as _plt
 
 NUMBER = 18
 CASES = ['S_Re0p12_rr4_th0p05', 'S_Re0p12_rr4_th0p1', 'S_Re0p12_rr4_th0p15', 'S_Re0p12_rr4_th0p2', 'S_Re0p12_rr4_th0p3', 'S_Re0p12_rr4_th0p42', 'S_Re0p12_rr4_th0p64', 'S_Re0p12_rr4_th0p8']

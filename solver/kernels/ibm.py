@@ -20,17 +20,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .cpu import _gather_row
-from ..lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
+from .cpu import FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row
 
-CX = _CX.copy()
-CY = _CY.copy()
-CZ = _CZ.copy()
-OPP = _OPP.copy()
-W = _W.copy()
-CXF = CX.astype(np.float64)
-CYF = CY.astype(np.float64)
-CZF = CZ.astype(np.float64)
 # z-planes per spreading chunk: fixed, so the summation order does not depend on the threads
 CHUNK_PLANES = 6
 

@@ -1,7 +1,6 @@
 """Case B at the smoke profile from the command line (the coupled simulation end to end), and
 the checkpoint/restart guarantee: a run killed at any moment and restarted gives the same
 dataset, bit for bit, and never leaves a corrupt output."""
-import os
 import signal
 import subprocess
 import sys
