@@ -88,6 +88,9 @@ def run(shape=PAPER_GRID, particles: bool = True) -> dict:
             bs = bed_step(bed_path)
             res.update(bs)
             res["bed_step_over_fluid_mlups"] = bs["bed_step_mlups"] / res["mlups_float64"]
+            # the issue's measure: the whole particle update of the coupled step (286 spheres:
+            # Newton-Euler, lubrication, collisions) against the fluid step of this run
+            res["coupled_particle_over_fluid_step"] = bs["bed_step_particles_s"] / fluid_step_s
     return res
 
 
@@ -100,9 +103,13 @@ def format_table(res: dict) -> str:
                      f"{res[f'roofline_mlups_{dt}']:7.1f} MLUPS   fraction {res[f'roofline_fraction_{dt}']:.2f}"
                      f"   (of the non-temporal roofline: {res[f'roofline_fraction_nt_{dt}']:.2f})")
     if "particle_step_s" in res:
-        lines.append(f"particle update, 286 spheres on a bed at rest: {res['particle_step_s'] * 1e3:.2f} ms/step "
-                     f"({res['particle_over_fluid_step']:.2f} of the float64 fluid step), "
-                     f"{res['collisions_per_step']:.0f} collisions/step, {res['collisions_per_s']:.3g} collisions/s")
+        lines.append(f"dense bed at rest under random forcing, 286 spheres: {res['collisions_per_s']:.3g} collisions/s "
+                     f"({res['collisions_per_step']:.0f} collisions/step, {res['particle_step_s'] * 1e3:.2f} ms/step = "
+                     f"{res['particle_over_fluid_step']:.2f} of the fluid step)")
+    if "coupled_particle_over_fluid_step" in res:
+        lines.append(f"particle update of the coupled bed step (Newton-Euler + lubrication + collisions): "
+                     f"{res['bed_step_particles_s'] * 1e3:.2f} ms = {res['coupled_particle_over_fluid_step']:.3f} "
+                     f"of the fluid step (target < 0.10)")
     if "bed_step_s" in res:
         lines.append(f"coupled bed step, case B at the paper's settings: {res['bed_step_mlups']:.2f} MLUPS "
                      f"({res['bed_step_over_fluid_mlups']:.2f} of the fluid-only MLUPS; target 0.5); per step "
@@ -197,7 +204,7 @@ def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
             "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
 
 
-def bed_step(bed_path, steps: int = 6) -> dict:
+def bed_step(bed_path, steps: int = 10) -> dict:
     """The coupled step of case B at the paper's settings (a = 6, nu = 0.1, 286 spheres on the
     120 x 60 x 120 grid, 3 forcing iterations, collisions and lubrication), timed part by part
     after the bed has been sheared for a few steps."""

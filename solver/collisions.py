@@ -46,9 +46,65 @@ class CollisionBudgetError(RuntimeError):
 
 @njit(cache=True, inline="always")
 def _min_image(d, L):
-    if L > 0.0:
-        d -= L * math.floor(d / L + 0.5)
+    """Minimum-image separation along a periodic side L (L = inf: not periodic). Centres are
+    kept within a period of each other, so the loops run at most once; a division and a floor
+    would cost more than the rest of a pair test."""
+    h = 0.5 * L
+    while d > h:
+        d -= L
+    while d < -h:
+        d += L
     return d
+
+
+@njit(cache=True, inline="always")
+def _cell_row(c, n, out):
+    """The distinct cells c - 1, c, c + 1 (periodic) of a row of n cells; returns how many."""
+    if n == 1:
+        out[0] = 0
+        return 1
+    if n == 2:
+        out[0] = 0
+        out[1] = 1
+        return 2
+    out[0] = c - 1 if c > 0 else n - 1
+    out[1] = c
+    out[2] = c + 1 if c < n - 1 else 0
+    return 3
+
+
+@njit(cache=True)
+def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, partners, store):
+    """Visit every candidate pair i < j (not both fixed) closer than sqrt(c2): count it under
+    both spheres in cnt[i + 1], cnt[j + 1], or (store) write it at partners[cnt[i]], cnt[j]."""
+    xs = np.empty(3, dtype=np.int64)
+    ys = np.empty(3, dtype=np.int64)
+    for i in range(x.shape[0]):
+        c = cell[i]
+        cx = c % ncx
+        cy = (c // ncx) % ncy
+        cz = c // (ncx * ncy)
+        nxs = _cell_row(cx, ncx, xs)
+        nys = _cell_row(cy, ncy, ys)
+        for z2 in range(max(0, cz - 1), min(ncz, cz + 2)):
+            for b in range(nys):
+                for q in range(nxs):
+                    j = head[(z2 * ncy + ys[b]) * ncx + xs[q]]
+                    while j >= 0:
+                        if j > i and not (fixed[i] and fixed[j]):
+                            rx = _min_image(x[j, 0] - x[i, 0], Lx)
+                            ry = _min_image(x[j, 1] - x[i, 1], Ly)
+                            rz = x[j, 2] - x[i, 2]
+                            if rx * rx + ry * ry + rz * rz < c2:
+                                if store:
+                                    partners[cnt[i]] = j
+                                    cnt[i] += 1
+                                    partners[cnt[j]] = i
+                                    cnt[j] += 1
+                                else:
+                                    cnt[i + 1] += 1
+                                    cnt[j + 1] += 1
+                        j = nxt[j]
 
 
 @njit(cache=True)
@@ -72,56 +128,15 @@ def build_neighbours(x, fixed, cutoff, Lx, Ly):
         cell[i] = c
         nxt[i] = head[c]
         head[c] = i
+    # two passes over the candidates, counting and then filling, so that nothing is
+    # reallocated inside the loop (a growable buffer there costs reference counting on every
+    # candidate, which was most of the time)
     cnt = np.zeros(n + 1, dtype=np.int64)
-    cap = 64 * n + 16
-    pi = np.empty(cap, dtype=np.int64)
-    pj = np.empty(cap, dtype=np.int64)
-    m = 0
-    c2 = cutoff * cutoff
-    for i in range(n):
-        c = cell[i]
-        cx = c % ncx
-        cy = (c // ncx) % ncy
-        cz = c // (ncx * ncy)
-        for dz in range(-1, 2):
-            z2 = cz + dz
-            if z2 < 0 or z2 >= ncz:
-                continue
-            for dy in range(-1, 2):
-                if ncy < 3 and dy != 0 and (ncy == 1 or dy == 1):
-                    continue  # fewer than 3 cells: visit each neighbour cell once
-                y2 = (cy + dy) % ncy
-                for dx in range(-1, 2):
-                    if ncx < 3 and dx != 0 and (ncx == 1 or dx == 1):
-                        continue
-                    x2 = (cx + dx) % ncx
-                    j = head[(z2 * ncy + y2) * ncx + x2]
-                    while j >= 0:
-                        if j > i and not (fixed[i] and fixed[j]):
-                            rx = _min_image(x[j, 0] - x[i, 0], Lx)
-                            ry = _min_image(x[j, 1] - x[i, 1], Ly)
-                            rz = x[j, 2] - x[i, 2]
-                            if rx * rx + ry * ry + rz * rz < c2:
-                                if m >= cap:
-                                    cap *= 2
-                                    pi = np.concatenate((pi, np.empty(cap - pi.size, np.int64)))
-                                    pj = np.concatenate((pj, np.empty(cap - pj.size, np.int64)))
-                                pi[m] = i
-                                pj[m] = j
-                                m += 1
-                                cnt[i + 1] += 1
-                                cnt[j + 1] += 1
-                        j = nxt[j]
+    _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, cnt, False)
     start = np.cumsum(cnt)
     fill = start[:-1].copy()
-    partners = np.empty(2 * m, dtype=np.int64)
-    for k in range(m):
-        i = pi[k]
-        j = pj[k]
-        partners[fill[i]] = j
-        fill[i] += 1
-        partners[fill[j]] = i
-        fill[j] += 1
+    partners = np.empty(start[-1], dtype=np.int64)
+    _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, fill, partners, True)
     return start, partners
 
 
@@ -256,13 +271,10 @@ def _heap_swap(ht, hp, a, b):
         hp[a, c], hp[b, c] = hp[b, c], hp[a, c]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _heap_push(ht, hp, size, t, i, j, ci, cj):
-    """Insert event (t; i, j, stamps ci, cj), growing the arrays when full; returns them and
-    the new size."""
-    if size == ht.size:
-        ht = np.concatenate((ht, np.empty(ht.size)))
-        hp = np.concatenate((hp, np.empty_like(hp)))
+    """Insert event (t; i, j, stamps ci, cj) (the caller keeps size below the capacity);
+    returns the new size."""
     k = size
     ht[k] = t
     hp[k, 0] = i
@@ -275,7 +287,7 @@ def _heap_push(ht, hp, size, t, i, j, ci, cj):
             break
         _heap_swap(ht, hp, p, k)
         k = p
-    return ht, hp, size + 1
+    return size + 1
 
 
 @njit(cache=True, inline="always")
@@ -300,9 +312,11 @@ def _heap_pop(ht, hp, size):
 
 @njit(cache=True)
 def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_collisions,
-                start, partners, vmax_allowed, t_now):
+                start, partners, vmax_allowed, t_now, ht, hp):
     """Advance from t_now to dt. Returns (t_reached, collisions, code): code 0 done, 1 a sphere
-    got faster than the neighbour list allows (rebuild and call again), 2 budget exceeded.
+    got faster than the neighbour list allows (rebuild and call again), 2 budget exceeded,
+    3 the event heap (ht, hp) is full (call again with larger arrays: growing them here would
+    cost reference counting on every event).
 
     Each mobile sphere has one predicted event in a binary heap, stamped with the collision
     counts of the spheres involved; an event whose stamps no longer match (a partner collided
@@ -312,17 +326,19 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
     n = x.shape[0]
     tl = np.full(n, t_now)  # each sphere's own clock: x[k] is its position at time tl[k]
     cnt = np.zeros(n, dtype=np.int64)
-    ht = np.empty(4 * n + 16)  # event times; hp holds (i, j, stamp of i, stamp of j)
-    hp = np.empty((4 * n + 16, 4), dtype=np.int64)
+    cap = ht.size  # event times; hp holds (i, j, stamp of i, stamp of j)
     size = 0
     for i in range(n):
         if not fixed[i]:
             tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
             if t_now + tt <= dt:
-                ht, hp, size = _heap_push(ht, hp, size, t_now + tt, i, pp, 0, 0)
+                size = _heap_push(ht, hp, size, t_now + tt, i, pp, 0, 0)
     ncoll = 0
     code = 0
     while size > 0:
+        if size + 2 > cap:
+            code = 3
+            break
         tmin = ht[0]
         i = hp[0, 0]
         j = hp[0, 1]
@@ -335,7 +351,7 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
             # the partner changed course: predict i's next event anew from the current time
             tt, pp = _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
             if t_now + tt <= dt:
-                ht, hp, size = _heap_push(ht, hp, size, t_now + tt, i, pp, cnt[i], cnt[pp] if pp >= 0 else 0)
+                size = _heap_push(ht, hp, size, t_now + tt, i, pp, cnt[i], cnt[pp] if pp >= 0 else 0)
             continue
         if ncoll >= max_collisions:
             code = 2
@@ -373,7 +389,7 @@ def _event_loop(x, v, w, fixed, a, Lx, Ly, zlo, zhi, dt, e, mu, v_elastic, max_c
             if p >= 0 and not fixed[p]:
                 tt, pp = _next_event(p, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
                 if t_now + tt <= dt:
-                    ht, hp, size = _heap_push(ht, hp, size, t_now + tt, p, pp, cnt[p], cnt[pp] if pp >= 0 else 0)
+                    size = _heap_push(ht, hp, size, t_now + tt, p, pp, cnt[p], cnt[pp] if pp >= 0 else 0)
     if code == 0:
         t_now = dt
     for k in range(n):  # synchronise every clock to the time reached
@@ -402,6 +418,9 @@ def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic=0.0, max_collisions=10*
     vmax = float(np.sqrt((v[mob] ** 2).sum(axis=1)).max()) if mob.any() else 0.0
     t_now = 0.0
     total = 0
+    cap = 32 * len(x) + 64  # stale events wait in the heap until they come up
+    ht = np.empty(cap)
+    hp = np.empty((cap, 4), dtype=np.int64)
     while True:
         # relative displacement within the step stays below the skin if speeds stay below
         # skin / (2 dt); the skin adapts to the fastest sphere
@@ -414,10 +433,14 @@ def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic=0.0, max_collisions=10*
         neighbours = None  # a rebuild after a speed-up starts from the new positions
         t_now, n, code = _event_loop(x, v, w, fixed, float(a), Lx, Ly, zlo, zhi, float(dt), float(e),
                                      float(mu), float(v_elastic), int(max_collisions - total),
-                                     start, partners, skin / (2 * dt), t_now)
+                                     start, partners, skin / (2 * dt), t_now, ht, hp)
         total += n
         if code == 0:
             return total
+        if code == 3:
+            cap *= 2
+            ht = np.empty(cap)
+            hp = np.empty((cap, 4), dtype=np.int64)
         if code == 2:
             raise CollisionBudgetError(
                 f"more than {max_collisions} collisions in one step of {dt:g} (collisions.max_per_step); "
