@@ -24,6 +24,8 @@ from .cpu import FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row
 
 # z-planes per spreading chunk: fixed, so the summation order does not depend on the threads
 CHUNK_PLANES = 6
+# points per parallel work item where a loop needs small scratch arrays
+BLOCK = 512
 
 
 @njit(cache=True, inline="always")
@@ -125,18 +127,20 @@ def clear_marked(mask, field):
 def mark_supports(i0, m, z_periodic, mask):
     """mask = 1 on every node of every support (concurrent stores all write 1: benign)."""
     nz, ny, nx = mask.shape
-    for L in prange(i0.shape[0]):
-        ii = np.empty(4, dtype=np.int64)
+    n = i0.shape[0]
+    for blk in prange((n + BLOCK - 1) // BLOCK):
+        ii = np.empty(4, dtype=np.int64)  # per block of points, not per point
         jj = np.empty(4, dtype=np.int64)
-        _wrapped(i0[L, 0], m, nx, ii)
-        _wrapped(i0[L, 1], m, ny, jj)
-        for a in range(m):
-            k = _plane(i0[L, 2] + a, nz, z_periodic)
-            if k < 0:
-                continue
-            for b in range(m):
-                for c in range(m):
-                    mask[k, jj[b], ii[c]] = 1
+        for L in range(blk * BLOCK, min(n, (blk + 1) * BLOCK)):
+            _wrapped(i0[L, 0], m, nx, ii)
+            _wrapped(i0[L, 1], m, ny, jj)
+            for a in range(m):
+                k = _plane(i0[L, 2] + a, nz, z_periodic)
+                if k < 0:
+                    continue
+                for b in range(m):
+                    for c in range(m):
+                        mask[k, jj[b], ii[c]] = 1
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
@@ -196,30 +200,32 @@ def interpolate(u, i0, wts, z_periodic, out):
     """out[L] = sum over the support of u(x) delta(x - X_L)."""
     nz, ny, nx = u.shape[1], u.shape[2], u.shape[3]
     m = wts.shape[2]
-    for L in prange(i0.shape[0]):
-        ii = np.empty(4, dtype=np.int64)
+    n = i0.shape[0]
+    for blk in prange((n + BLOCK - 1) // BLOCK):
+        ii = np.empty(4, dtype=np.int64)  # per block of points, not per point
         jj = np.empty(4, dtype=np.int64)
-        _wrapped(i0[L, 0], m, nx, ii)
-        _wrapped(i0[L, 1], m, ny, jj)
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
-        for a in range(m):
-            k = _plane(i0[L, 2] + a, nz, z_periodic)
-            if k < 0:
-                continue
-            for b in range(m):
-                j = jj[b]
-                wzy = wts[L, 2, a] * wts[L, 1, b]
-                for c in range(m):
-                    i = ii[c]
-                    d = wzy * wts[L, 0, c]
-                    s0 += d * u[0, k, j, i]
-                    s1 += d * u[1, k, j, i]
-                    s2 += d * u[2, k, j, i]
-        out[L, 0] = s0
-        out[L, 1] = s1
-        out[L, 2] = s2
+        for L in range(blk * BLOCK, min(n, (blk + 1) * BLOCK)):
+            _wrapped(i0[L, 0], m, nx, ii)
+            _wrapped(i0[L, 1], m, ny, jj)
+            s0 = 0.0
+            s1 = 0.0
+            s2 = 0.0
+            for a in range(m):
+                k = _plane(i0[L, 2] + a, nz, z_periodic)
+                if k < 0:
+                    continue
+                for b in range(m):
+                    j = jj[b]
+                    wzy = wts[L, 2, a] * wts[L, 1, b]
+                    for c in range(m):
+                        i = ii[c]
+                        d = wzy * wts[L, 0, c]
+                        s0 += d * u[0, k, j, i]
+                        s1 += d * u[1, k, j, i]
+                        s2 += d * u[2, k, j, i]
+            out[L, 0] = s0
+            out[L, 1] = s1
+            out[L, 2] = s2
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
@@ -264,17 +270,12 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field):
 @njit(cache=True, parallel=True)
 def correction(Us, Ustar, Uf, half_inv_rho, two_rho, FL, dF):
     """One direct-forcing correction: U = u* + f/(2 rho) interpolated, dF = 2 rho (Us - U),
-    FL += dF; returns the largest |Us - U| component before this correction."""
-    res = np.zeros(Us.shape[0])
+    FL += dF."""
     for L in prange(Us.shape[0]):
-        r = 0.0
         for d in range(3):
             e = Us[L, d] - (Ustar[L, d] + half_inv_rho * Uf[L, d])
             dF[L, d] = two_rho * e
             FL[L, d] += two_rho * e
-            r = max(r, abs(e))
-        res[L] = r
-    return res.max()
 
 
 @njit(cache=True, parallel=True)
