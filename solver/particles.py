@@ -36,6 +36,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 KINDS = {"fixed": 0, "prescribed": 1, "free": 2}
 
@@ -87,16 +88,9 @@ class Spheres:
         sphere, from the forcing at the present velocities) and the net weight, with the
         virtual-mass terms of the module docstring (u(t) - u(t-1) includes what collisions and
         lubrication changed since the last forcing)."""
-        f = self.free
-        if not f.any():
-            return
-        dv = self.v[f] - self._v_last[f]
-        dw = self.w[f] - self._w_last[f]
-        self._v_last[f] = self.v[f]
-        self._w_last[f] = self.w[f]
-        m, i = self.m_virtual, self.i_virtual
-        self.v[f] += (dt * (F[f] + self.m_eff * self.g) + m * dv) / (self.m_eff + m)
-        self.w[f] += (dt * T[f] + i * dw) / (self.i_eff + i)
+        _accelerate(self.v, self.w, self._v_last, self._w_last, self.free, np.ascontiguousarray(F),
+                    np.ascontiguousarray(T), self.g, float(dt), self.m_eff, self.i_eff, self.m_virtual,
+                    self.i_virtual)
 
     def move(self, dt=1.0):
         """Straight-line motion of the moving spheres over dt (no collisions)."""
@@ -116,6 +110,21 @@ class Spheres:
         f = self.free
         m = self.density_ratio * self.volume
         return float(0.5 * m * (self.v[f] ** 2).sum() + 0.5 * 0.4 * m * self.a**2 * (self.w[f] ** 2).sum())
+
+
+@njit(cache=True)
+def _accelerate(v, w, v_last, w_last, free, F, T, g, dt, m_e, i_e, m_s, i_s):
+    """The virtual-mass velocity update of the module docstring, sphere by sphere."""
+    for k in range(v.shape[0]):
+        if not free[k]:
+            continue
+        for d in range(3):
+            dv = v[k, d] - v_last[k, d]
+            dw = w[k, d] - w_last[k, d]
+            v_last[k, d] = v[k, d]
+            w_last[k, d] = w[k, d]
+            v[k, d] += (dt * (F[k, d] + m_e * g[d]) + m_s * dv) / (m_e + m_s)
+            w[k, d] += (dt * T[k, d] + i_s * dw) / (i_e + i_s)
 
 
 def read_bed(path, a: float):
