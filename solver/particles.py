@@ -26,8 +26,9 @@ step's velocity change on the right,
 the explicit scheme is not, and changes nothing at steady state. The sphere's momentum differs
 from the sum of the forces by m_s du(t) at any time, which vanishes when the motion is steady.
 
-Integration: symplectic (semi-implicit) Euler with the fluid time step, u(t+1) as above, then
-positions over the step with u(t+1), in straight lines (or event-driven with collisions,
+Integration: symplectic (semi-implicit) Euler with the fluid time step (Hairer, Lubich & Wanner,
+Geometric Numerical Integration, 2nd ed. 2006, Sec. VI.3), u(t+1) as above, then positions over
+the step with u(t+1), in straight lines (or event-driven with collisions,
 solver/collisions.py). The paper does not state its integrator; this one is first order,
 which matches the first-order coupling of the forcing to the fluid step.
 """
