@@ -5,7 +5,7 @@ boxes of other sides must equal 6 pi mu a U K(2a/L) within 2% (the issue's bound
 the weak dependence of a on the box). Large boxes use the quasi-steady measurement of
 solver/calibration.py (start at the expected mean velocity, wait 8 viscous times of the box,
 compare the IBM force with the box-mean velocity) at Re_p = 0.01, so that every box is in
-creeping flow. Measured a: 6.0006 (L = 24), 5.994 (48), 5.992 (64); see the note for 96."""
+creeping flow. Measured a: 6.0006 (L = 24), 5.994 (48), 5.992 (64), 5.991 (96; 18675 steps, 6 min)."""
 import pytest
 
 from solver import analytic
