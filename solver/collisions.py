@@ -74,11 +74,15 @@ def _cell_row(c, n, out):
 
 
 @njit(cache=True)
-def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, partners, store):
-    """Visit every candidate pair i < j (not both fixed) closer than sqrt(c2): count it under
-    both spheres in cnt[i + 1], cnt[j + 1], or (store) write it at partners[cnt[i]], cnt[j]."""
+def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj):
+    """Every candidate pair i < j (not both fixed) closer than sqrt(c2), counted under both
+    spheres in cnt[i + 1], cnt[j + 1] and, while they fit, written to pi, pj. Returns the
+    number of pairs, or -1 if pi, pj were too small (an empty pi: count only)."""
     xs = np.empty(3, dtype=np.int64)
     ys = np.empty(3, dtype=np.int64)
+    cap = pi.shape[0]
+    count_only = cap == 0
+    m = 0
     for i in range(x.shape[0]):
         c = cell[i]
         cx = c % ncx
@@ -96,15 +100,16 @@ def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, partners, 
                             ry = _min_image(x[j, 1] - x[i, 1], Ly)
                             rz = x[j, 2] - x[i, 2]
                             if rx * rx + ry * ry + rz * rz < c2:
-                                if store:
-                                    partners[cnt[i]] = j
-                                    cnt[i] += 1
-                                    partners[cnt[j]] = i
-                                    cnt[j] += 1
-                                else:
-                                    cnt[i + 1] += 1
-                                    cnt[j + 1] += 1
+                                if not count_only:
+                                    if m >= cap:
+                                        return -1
+                                    pi[m] = i
+                                    pj[m] = j
+                                m += 1
+                                cnt[i + 1] += 1
+                                cnt[j + 1] += 1
                         j = nxt[j]
+    return m
 
 
 @njit(cache=True)
@@ -128,15 +133,31 @@ def build_neighbours(x, fixed, cutoff, Lx, Ly):
         cell[i] = c
         nxt[i] = head[c]
         head[c] = i
-    # two passes over the candidates, counting and then filling, so that nothing is
-    # reallocated inside the loop (a growable buffer there costs reference counting on every
-    # candidate, which was most of the time)
+    # candidates are stored in buffers sized for any hard-sphere packing within 2.5a (they are
+    # never grown inside the loop: a growable buffer there costs reference counting on every
+    # candidate); a larger cutoff that overflows them is counted first and then filled
     cnt = np.zeros(n + 1, dtype=np.int64)
-    _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, cnt, False)
+    cap = 64 * n + 16
+    pi = np.empty(cap, dtype=np.int64)
+    pj = np.empty(cap, dtype=np.int64)
+    m = _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj)
+    if m < 0:
+        cnt[:] = 0
+        m = _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi[:0], pj[:0])
+        pi = np.empty(m, dtype=np.int64)
+        pj = np.empty(m, dtype=np.int64)
+        cnt[:] = 0
+        _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj)
     start = np.cumsum(cnt)
     fill = start[:-1].copy()
-    partners = np.empty(start[-1], dtype=np.int64)
-    _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, fill, partners, True)
+    partners = np.empty(2 * m, dtype=np.int64)
+    for k in range(m):
+        i = pi[k]
+        j = pj[k]
+        partners[fill[i]] = j
+        fill[i] += 1
+        partners[fill[j]] = i
+        fill[j] += 1
     return start, partners
 
 
