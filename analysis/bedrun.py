@@ -59,7 +59,7 @@ def bed_height_roughness(ds: xr.Dataset, n_top: int = 44, win=None) -> dict:
     a = float(ds.attrs["a"])
     win = window(ds) if win is None else win
     z = ds.position.sel(component="z").where(win, drop=True).values / a
-    tops = np.array([np.sort(zz)[::-1][:n_top] for zz in z])
+    tops = np.array([zz[top_spheres(zz, n_top)] for zz in z])
     return {"bed_height": float(tops.mean(axis=1).mean()), "z_rms": float(tops.std(axis=1).mean())}
 
 

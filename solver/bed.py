@@ -166,6 +166,12 @@ def generate(cfg: dict, progress: bool = True) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- statistics
+def top_heights(x: np.ndarray, n_top: int = 44) -> np.ndarray:
+    """Centre heights of the n_top highest spheres, highest first: the bed height is their mean
+    (the paper's definition, Fig. 5 caption)."""
+    return np.sort(x[:, 2])[::-1][:n_top]
+
+
 def statistics(x: np.ndarray, fixed: np.ndarray, L: float, W: float, n_top: int = 44) -> dict:
     """Surface fraction sigma of the monolayer, bed height h (mean centre height of the n_top
     highest spheres, the paper's definition in Sec. IV A), roughness z_rms of those, and the
@@ -173,7 +179,7 @@ def statistics(x: np.ndarray, fixed: np.ndarray, L: float, W: float, n_top: int 
     `phi` up to the mean top surface, D = h + a, and `phi_envelope` up to the top of the highest
     sphere, D = max z + a. The paper does not say which volume its phi ~ 0.52 refers to; the
     envelope reading reproduces it (0.52-0.53), the mean-surface one gives 0.57-0.59."""
-    z = np.sort(x[:, 2])[::-1][:n_top]
+    z = top_heights(x, n_top)
     h = float(z.mean())
     vol = len(x) * 4 / 3 * math.pi
     return {"sigma": float(fixed.sum() * math.pi / (L * W)), "bed_height": h,

@@ -226,9 +226,7 @@ def bed_step(bed_path, steps: int = 10) -> dict:
         t1 = time.perf_counter()
         st.fluid.step()
         t2 = time.perf_counter()
-        sp.accelerate(st.F, st.T)
-        st._lubricate()
-        st._collide()
+        st.particle_update()
         t3 = time.perf_counter()
         parts["ibm"] += t1 - t
         parts["fluid"] += t2 - t1

@@ -37,24 +37,32 @@ TABLE = CONFIG_DIR / "calibration.yaml"
 CAL_TOL = 2e-3  # secant tolerance of `calibrate` on a
 
 
+def _run_fixed_sphere(fl, ib, L, steps, residual_last=True, progress=None):
+    """A fixed sphere at the centre of the periodic box: `steps` forcings and stream-collides;
+    returns the last forcing's force and (when residual_last) its no-slip residual."""
+    x = np.full((1, 3), L / 2.0)
+    zero = np.zeros((1, 3))
+    F, res = np.zeros((1, 3)), None
+    for s in range(steps):
+        F, _, res = ib.force(fl, x, zero, zero, residual=residual_last and s == steps - 1)
+        fl.step()
+        if progress and s % 500 == 0:
+            progress(s, steps)
+    return F, res
+
+
 def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, g=1e-6,
             relax_times=6.0, progress=None):
     """Run the periodic-array problem to steady state; returns a dict with the hydrodynamic
     radius, the drag, the superficial velocity and the no-slip residual."""
     fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True)
     ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations)
-    x = np.full((1, 3), L / 2.0)
-    zero = np.zeros((1, 3))
     # the box's momentum relaxes on tau = rho L^3 / (6 pi mu a K): the fluid mass over the drag
     # coefficient; relax_times of it leave exp(-6) ~ 2.5e-3 of the transient
     tau = L**3 / (6 * math.pi * nu * a_g * float(analytic.sangani_acrivos_K(2 * a_g / L)))
     steps = int(relax_times * tau)
     t0 = time.perf_counter()
-    for s in range(steps):
-        F, _, res = ib.force(fl, x, zero, zero)
-        fl.step()
-        if progress and s % 500 == 0:
-            progress(s, steps)
+    F, res = _run_fixed_sphere(fl, ib, L, steps, progress=progress)
     _, u = fl.macroscopic()
     U = float(u[0].mean())
     drag = g * L**3  # steady-state momentum balance
@@ -83,14 +91,11 @@ def measure_quasi_steady(a_g, L, a_expected, nu=0.1, kernel="roma3", dtype="floa
     u[0] = np.where(r2 > a_g**2, U0 * L**3 / (L**3 - 4 / 3 * math.pi * a_g**3), 0.0)
     fl.initialize(None, u)
     ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations)
-    x = np.full((1, 3), L / 2.0)
-    zero = np.zeros((1, 3))
     steps = int(relax_times * L * L / (4 * math.pi**2 * nu))
     t0 = time.perf_counter()
-    for _ in range(steps):
-        F, _, res = ib.force(fl, x, zero, zero, residual=False)
-        fl.step()
-    F, _, res = ib.force(fl, x, zero, zero)
+    _run_fixed_sphere(fl, ib, L, steps, residual_last=False)
+    # the force at the state whose mean velocity is measured (no step after it)
+    F, _, res = ib.force(fl, np.full((1, 3), L / 2.0), np.zeros((1, 3)), np.zeros((1, 3)))
     _, u = fl.macroscopic()
     U = float(u[0].mean())
     return {"a_g": float(a_g), "L": int(L), "nu": float(nu), "steps": steps, "U": U, "U_start": U0,

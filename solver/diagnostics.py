@@ -18,6 +18,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .bed import top_heights
+
 
 @njit(cache=True)
 def _slice_volume(zi, a, z0, z1):
@@ -100,8 +102,7 @@ class BedDiagnostics:
         return {"ux_interstitial": ux, "phi": phi, "solids_flux": flux, "phi_omega_y": wy}
 
     def bed_height(self, x) -> float:
-        z = np.sort(x[:, 2])[::-1][: self.n_top]
-        return float(z.mean())
+        return float(top_heights(x, self.n_top).mean())
 
 
 def shear_rate(z, ux, z_lo, z_hi) -> float:

@@ -116,20 +116,27 @@ class SphereBoundary:
             K.support_weights(X, self.kind, i0, wts)
             K.bucket_by_plane(i0, self.m, n, True, order, starts)
             field = np.zeros((3, n, n, n))
-            zero = np.zeros((N, 3))
-            Uf = np.zeros((N, 3))
-            FL = np.zeros((N, 3))
-            dF = np.empty((N, 3))
-            for it in range(self.iterations):
-                K.correction(Us, zero, Uf, 0.5 / rho, 2.0 * rho, FL, dF)
-                K.spread(dF, self.dV, i0, wts, True, order, starts, field)
-                if it < self.iterations - 1:
-                    K.interpolate(field, i0, wts, True, Uf)
+            FL = np.empty((N, 3))
+            self._iterate(Us, np.zeros((N, 3)), np.empty((N, 3)), FL, np.empty((N, 3)), i0, wts, True, order,
+                          starts, field, rho, False)
             F = np.empty((1, 3))
             T = np.empty((1, 3))
             K.sphere_totals(FL, self.dV, self.normals, self.a_g, F, T)
             out.append(-F[0, 0] if v[0] else -T[0, 1])
         return out[0], out[1]
+
+    def _iterate(self, Us, Ustar, Uf, FL, dF, i0, wts, zp, order, starts, field, rho, interpolate_last):
+        """The direct-forcing iterations (Luo et al. 2007): FL accumulates the point forces,
+        field the spread force; Uf ends as the interpolated field after the last spread when
+        interpolate_last (for the residual), after the one before otherwise."""
+        FL[:] = 0.0
+        Uf[:] = 0.0
+        for it in range(self.iterations):
+            K.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, FL, dF)
+            K.spread(dF, self.dV, i0, wts, zp, order, starts, field)
+            if it < self.iterations - 1 or interpolate_last:
+                # u = u* + f / (2 rho): the correction needs the spread field only
+                K.interpolate(field, i0, wts, zp, Uf)
 
     def force(self, fluid, x, v, w, rho=1.0, residual=True):
         """Fill fluid.field with the boundary force for the next stream-collide; return the
@@ -152,14 +159,8 @@ class SphereBoundary:
         K.mark_supports(self.i0, self.m, zp, self.mask)
         K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar)
         K.interpolate(self.ustar, self.i0, self.wts, zp, self.Ustar)
-        self.FL[:] = 0.0
-        self.Uf[:] = 0.0
-        for it in range(self.iterations):
-            K.correction(self.Us, self.Ustar, self.Uf, 0.5 / rho, 2.0 * rho, self.FL, self.dF)
-            K.spread(self.dF, self.dV, self.i0, self.wts, zp, self.order, self.starts, fluid.field)
-            if it < self.iterations - 1 or residual:
-                # u = u* + f / (2 rho): the correction needs the spread field only
-                K.interpolate(fluid.field, self.i0, self.wts, zp, self.Uf)
+        self._iterate(self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
+                      self.starts, fluid.field, rho, residual)
         res = None
         if residual:
             res = float(np.abs(self.Us - (self.Ustar + self.Uf * (0.5 / rho))).max())

@@ -59,6 +59,7 @@ class Spheres:
         self.box = None if box is None else tuple(float(b) for b in box)
         self.z_periodic = bool(z_periodic)
         self.free = self.kind == KINDS["free"]
+        self.obstacle = ~self.free  # what collisions and lubrication treat as immovable
         self.moving = self.kind != KINDS["fixed"]
         self.v[~self.moving] = 0.0
         self.w[~self.moving] = 0.0
@@ -105,12 +106,6 @@ class Spheres:
             return
         for d in range(3 if self.z_periodic else 2):
             self.x[:, d] %= self.box[d]
-
-    def kinetic_energy(self) -> float:
-        """Kinetic energy of the free spheres, (1/2) rho_p V u^2 + (1/2) rho_p I w^2 (rho = 1)."""
-        f = self.free
-        m = self.density_ratio * self.volume
-        return float(0.5 * m * (self.v[f] ** 2).sum() + 0.5 * 0.4 * m * self.a**2 * (self.w[f] ** 2).sum())
 
 
 @njit(cache=True)
@@ -220,17 +215,18 @@ def scene_problems(scene: dict) -> list[str]:
                             f"allowed: {a:g} <= z <= {L[2] - a:g} (radius {a:g}, nz = {L[2]:g})")
     if 2 * a >= min(L[0], L[1]) or (not walls and 2 * a >= L[2]):
         problems.append(f"'particles.radius' = {a:g} does not fit the periodic box (diameter must be below the box side)")
-    n = len(x)
-    if 1 < n <= 20000:
-        r = x[:, None, :] - x[None, :, :]
-        per = [0, 1] + ([] if walls else [2])
+    per = [0, 1] + ([] if walls else [2])
+    for i in range(len(x) - 1):
+        # one row of the distance matrix at a time: memory O(n), any periodicity
+        r = x[i + 1:] - x[i]
         for dim in per:
-            r[..., dim] -= L[dim] * np.round(r[..., dim] / L[dim])
-        dist = np.sqrt((r**2).sum(-1)) + np.eye(n) * 1e300
-        i, j = np.unravel_index(np.argmin(dist), dist.shape)
-        if dist[i, j] < 2 * a * (1 - 1e-8):
-            problems.append(f"'particles.spheres[{min(i, j)}]' and '[{max(i, j)}]' overlap: centre distance "
-                            f"{dist[i, j]:.4g} < 2a = {2 * a:g}")
+            r[:, dim] -= L[dim] * np.round(r[:, dim] / L[dim])
+        dist = np.sqrt((r**2).sum(axis=1))
+        k = int(np.argmin(dist))
+        if dist[k] < 2 * a * (1 - 1e-8):
+            problems.append(f"'particles.spheres[{i}]' and '[{i + 1 + k}]' overlap: centre distance "
+                            f"{dist[k]:.4g} < 2a = {2 * a:g}")
+            break
     if p["collisions"]["enabled"] and "prescribed" in kinds:
         problems.append("'particles.collisions.enabled' with prescribed spheres: collisions need free and fixed spheres only")
     if p["collisions"]["enabled"] and not walls:

@@ -79,13 +79,18 @@ class Step:
             if want:
                 self.residual = res
             self.fluid.step()
-            sp.accelerate(self.F, self.T)
-            if self.lubrication:
-                self._lubricate()
-            if self.collisions:
-                self._collide()
-            else:
-                sp.move()
+            self.particle_update()
+
+    def particle_update(self):
+        """Newton-Euler with this step's hydrodynamic force and torque, lubrication, motion."""
+        sp = self.spheres
+        sp.accelerate(self.F, self.T)
+        if self.lubrication:
+            self._lubricate()
+        if self.collisions:
+            self._collide()
+        else:
+            sp.move()
 
     def _lubricate(self):
         from .collisions import build_neighbours
@@ -93,7 +98,7 @@ class Step:
 
         sp, lub = self.spheres, self.lubrication
         a = sp.a
-        fixed = ~sp.free
+        fixed = sp.obstacle
         Lx, Ly = sp.box[0], sp.box[1]
         cutoff = a * (2.0 + lub["delta"])
         start, partners = build_neighbours(sp.x, fixed, cutoff, Lx, Ly)
@@ -108,7 +113,7 @@ class Step:
 
         sp, c = self.spheres, self.collisions
         pairs, self._pairs = self._pairs, None
-        self.n_collisions = advance(sp.x, sp.v, sp.w, ~sp.free, sp.a, 1.0, sp.box, c["restitution"],
+        self.n_collisions = advance(sp.x, sp.v, sp.w, sp.obstacle, sp.a, 1.0, sp.box, c["restitution"],
                                     c["friction"], v_elastic=c["v_elastic"], max_collisions=c["max_per_step"],
                                     walls=(True, True), neighbours=pairs)
         sp.wrap()
