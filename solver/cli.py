@@ -84,32 +84,25 @@ def cmd_run(args) -> int:
     return 0
 
 
-def case_bed(case_name, profile_name, bed, out, progress=True):
-    """The bed of a case: the given file, or one made (once) next to the output."""
-    from .bed import generate, load_bed_config
-    from .cases import bed_config_overrides, get, load_cases, load_profiles
-    from .io import write_netcdf
-
-    case = get(case_name, load_cases(), "case")
-    prof = get(profile_name, load_profiles(), "profile")
-    if bed is None:
-        bed = Path(out).with_name(Path(out).stem + ".bed.nc")
-        if not bed.exists():
-            write_netcdf(generate(load_bed_config(bed_config_overrides(case, prof)), progress=progress), bed)
-    return str(bed)
-
-
 def cmd_case(args) -> int:
     import xarray as xr
 
-    from .cases import case_scene
+    from .bed import generate, load_bed_config
+    from .cases import bed_config_overrides, case_scene, get, load_cases, load_profiles
     from .errors import SceneError
+    from .io import write_netcdf
     from .scene import dump_scene, load_scene
 
     if not args.print_scene and not args.output:
         raise SceneError("case: give -o OUT.nc (or --print-scene)")
+    case = get(args.case, load_cases(), "case")
+    prof = get(args.profile, load_profiles(), "profile")
     out = args.output or "case.nc"
-    bed = case_bed(args.case, args.profile, args.bed, out, progress=not args.no_progress)
+    bed = args.bed
+    if bed is None:  # the case's own bed, made once next to the output
+        bed = str(Path(out).with_name(Path(out).stem + ".bed.nc"))
+        if not Path(bed).exists():
+            write_netcdf(generate(load_bed_config(bed_config_overrides(case, prof)), progress=not args.no_progress), bed)
     with xr.open_dataset(bed) as ds:
         h = float(ds.attrs["bed_height"])
     scene = load_scene(case_scene(args.case, args.profile, bed, h), args.set)
@@ -117,11 +110,8 @@ def cmd_case(args) -> int:
         print(dump_scene(scene), end="")
         return 0
     args.scene, args.checkpoint = scene, None
-    from .cases import get, load_cases
-
-    c = get(args.case, load_cases(), "case")
-    args.attrs = {"case": c.get("same_as", args.case), "profile": args.profile, "bed": bed,
-                  "theta_target": c["theta"], "Re_target": c["Re"]}
+    args.attrs = {"case": case.get("same_as", args.case), "profile": args.profile, "bed": bed,
+                  "theta_target": case["theta"], "Re_target": case["Re"]}
     return cmd_run(args)
 
 
