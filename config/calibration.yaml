@@ -16,6 +16,18 @@ entries:
 - kernel: roma3
   dtype: float64
   nu: 0.1
+  a_g: 2.4808842820879584
+  a: 2.999982631878015
+  L: 12
+  iterations: 2
+  spacing: 0.7
+  steps: 995
+  residual_over_U: 0.04560780309642984
+  command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 2 --spacing 0.7
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
   a_g: 2.4551586827035896
   a: 2.9999840767740205
   L: 12

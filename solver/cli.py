@@ -1,4 +1,4 @@
-"""Command line: python -m solver run | check | bed | calibrate | bench.
+"""Command line: python -m solver run | check | bed | calibrate | case | ladder | bench.
 
 Exit codes: 0 success, 2 bad input (a refused scene), 1 anything else. Errors are printed as one
 line; set DERKSEN_DEBUG=1 for the traceback.
@@ -48,6 +48,10 @@ def _parser() -> argparse.ArgumentParser:
     cs.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key of the scene")
     cs.add_argument("--print-scene", action="store_true", help="print the scene YAML and exit")
     cs.add_argument("--no-progress", action="store_true")
+    lad = sub.add_parser("ladder", help="the error each fidelity profile carries: dense-array drag against Sangani-Acrivos")
+    lad.add_argument("--profile", action="append", help="profile of config/profiles.yaml (repeatable; default all)")
+    lad.add_argument("--no-variants", action="store_true", help="without the forcing variants of config/ladder.yaml")
+    lad.add_argument("-o", "--output", help="also write the rows as CSV")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     return p
@@ -180,6 +184,31 @@ def cmd_calibrate(args) -> int:
     return 0
 
 
+def cmd_ladder(args) -> int:
+    import csv
+    import io
+
+    from .cases import get, load_profiles
+    from .ladder import format_rows, rung_errors
+
+    profiles = load_profiles()
+    if args.profile:
+        profiles = {n: get(n, profiles, "profile") for n in args.profile}
+    rows = rung_errors(profiles, variants=not args.no_variants)
+    print(format_rows(rows))
+    if args.output:
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+        out = Path(args.output)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_name(f".{out.name}.tmp")
+        tmp.write_text(buf.getvalue())
+        tmp.replace(out)  # atomic: a reader never sees half a table
+    return 0
+
+
 def main(argv=None) -> int:
     from .errors import SceneError
 
@@ -195,6 +224,8 @@ def main(argv=None) -> int:
             return cmd_calibrate(args)
         if args.command == "case":
             return cmd_case(args)
+        if args.command == "ladder":
+            return cmd_ladder(args)
         if args.command == "bench":
             from .bench import main as bench_main
 

@@ -55,3 +55,19 @@ def test_unstable_run_stops_with_step_and_cause(tmp_path):
     with xr.open_dataset(partial) as ds:
         assert ds.attrs["status"].startswith("unstable at step")
         assert ds.attrs["steps_done"] < 20000 and ds.time.size >= 1
+
+
+def test_ladder_refuses_an_unknown_profile_and_a_bad_measure(tmp_path):
+    r = cli("ladder", "--profile", "fast")
+    assert r.returncode == 2 and "unknown profile 'fast'" in r.stderr and "quick" in r.stderr
+    from solver.errors import SceneError
+    from solver.ladder import load_measure
+
+    bad = tmp_path / "ladder.yaml"
+    bad.write_text("array_box_over_a: [1.5]\nre_p: 0.01\nrelax_times: 16\n")
+    try:
+        load_measure(bad)
+    except SceneError as exc:
+        assert "array_box_over_a" in str(exc) and "1.5" in str(exc)
+    else:
+        raise AssertionError("a period of 1.5a (overlapping spheres) was accepted")

@@ -10,6 +10,7 @@ import pytest
 
 from solver import analytic
 from solver.calibration import a_g_for, measure_quasi_steady
+from solver.ladder import array_drag_errors
 
 
 def _drag_ratio(L):
@@ -28,3 +29,28 @@ def test_calibrated_drag_in_small_boxes(L):
 @pytest.mark.parametrize("L", [48, 64, 96])
 def test_calibrated_drag_matches_sangani_acrivos_within_2_percent(L):
     assert abs(_drag_ratio(L) - 1) < 0.02
+
+
+def test_dense_array_drag_at_the_paper_rung():
+    """The ladder's error measure (solver/ladder.py) at the paper's numerics (a = 6, 3 forcing
+    iterations): in an array of period 7a/3 (phi = 0.33, bed-like) the drag matches Sangani &
+    Acrivos within the same 2% as the dilute arrays (measured -0.14%; the measure reproduces the
+    calibration box within 0.3%)."""
+    (row,) = array_drag_errors(6.0, 0.1, 3, boxes=[7 / 3])
+    assert row["L"] == 14
+    assert abs(row["drag_error"]) < 0.02
+
+
+def test_dense_array_drag_error_of_the_coarse_rungs():
+    """At a = 3 (smoke, quick) the calibration still holds in its own box (|error| < 0.5%: the
+    measure's 0.3% plus margin), but at phi = 0.33 too few nodes lie between neighbouring surfaces
+    and a single forcing pass leaks: the drag is low by 11.4% with 1 iteration, 4.4% with 2, 1.8%
+    with 3 (measured). The test bounds what the book states for the coarse rungs (at most 15% low
+    with 1 iteration, within 3% with 3) and that iterating reduces it, as it must: each pass removes
+    part of the slip velocity the next stream-collide would leave."""
+    one = array_drag_errors(3.0, 0.1, 1, boxes=[4.0, 7 / 3])
+    three = array_drag_errors(3.0, 0.1, 3, boxes=[7 / 3])
+    assert abs(one[0]["drag_error"]) < 0.005
+    assert -0.15 < one[1]["drag_error"] < 0
+    assert abs(three[0]["drag_error"]) < 0.03
+    assert abs(three[0]["drag_error"]) < 0.5 * abs(one[1]["drag_error"])

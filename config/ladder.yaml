@@ -1,0 +1,14 @@
+# How the error that a rung of the fidelity ladder (config/profiles.yaml) carries is measured
+# (solver/ladder.py, `python -m solver ladder`): the drag on a fixed sphere in simple cubic
+# arrays, from the calibration box (side 4a, solids fraction 0.065) to a bed-like packing (side
+# 7a/3, 0.33), against the full series of Sangani & Acrivos (1982). The calibration makes the
+# drag exact in its own box; what is left at denser packing is the error of the resolution and of
+# the forcing where the bed lives (phi = 0.52-0.58 inside it). Kept apart from profiles.yaml so
+# that changing the measure does not rerun the cases.
+array_box_over_a: [4.0, 3.0, 2.3333333333]   # array period L / a; L = round(box * a) lattice spacings
+re_p: 0.01                                   # particle Reynolds number U a / nu: creeping flow
+relax_times: 16      # run length in viscous box times L^2 / (4 pi^2 nu); the calibration box is reproduced within 0.3% in the drag
+# forcing variants shown beside the profiles' own settings (a, iterations)
+variants:
+  - {a: 3.0, iterations: 2}
+  - {a: 3.0, iterations: 3}
