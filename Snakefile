@@ -5,7 +5,7 @@
 #
 #   snakemake -c 2 figures                         every figure at the configured profile (quick)
 #   snakemake -c 2 figures --config profile=paper  the paper's settings
-#   snakemake -c 2 numbers                         results/<profile>/numbers.csv
+#   snakemake -c 2 numbers                         results/<profile>/numbers.csv and costs.csv
 #   snakemake -c 2 book                            the book (method chapters + validation)
 
 import yaml
@@ -149,11 +149,12 @@ rule numbers:
     input:
         expand(R + "/{profile}/analysis/{case}.json", profile=PROFILE, case=NUMBER_CASES),
     output:
-        f"{R}/{PROFILE}/numbers.csv",
+        numbers=f"{R}/{PROFILE}/numbers.csv",
+        costs=f"{R}/{PROFILE}/costs.csv",
     log:
         f"{R}/{PROFILE}/logs/numbers.log",
     shell:
-        "python -m analysis numbers {input} -o {output} > {log} 2>&1"
+        "python -m analysis numbers {input} -o {output.numbers} --costs {output.costs} > {log} 2>&1"
 
 
 rule book:

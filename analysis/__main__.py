@@ -1,4 +1,4 @@
-"""python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv"""
+"""python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]"""
 import argparse
 import json
 import sys
@@ -6,7 +6,7 @@ from pathlib import Path
 
 import xarray as xr
 
-from .numbers import case_numbers, load_case_numbers, numbers_table, write_table
+from .numbers import case_numbers, cost_table, load_case_numbers, numbers_table, write_table
 
 
 def main(argv=None) -> int:
@@ -18,13 +18,17 @@ def main(argv=None) -> int:
     n = sub.add_parser("numbers", help="our numbers beside the paper's, as CSV")
     n.add_argument("inputs", nargs="+", help="per-case JSON files (named CASE.json)")
     n.add_argument("-o", "--output", required=True)
+    n.add_argument("--costs", help="also write what each run cost (steps, wall time, ms per step, MLUPS) as CSV")
     args = p.parse_args(argv)
     if args.command == "case":
         with xr.open_dataset(args.dataset) as ds:
             Path(args.output).parent.mkdir(parents=True, exist_ok=True)
             Path(args.output).write_text(json.dumps(case_numbers(ds.load()), indent=1))
         return 0
-    write_table(numbers_table(load_case_numbers(args.inputs)), args.output)
+    per_case = load_case_numbers(args.inputs)
+    write_table(numbers_table(per_case), args.output)
+    if args.costs:
+        write_table(cost_table(per_case), args.costs)
     return 0
 
 

@@ -92,6 +92,22 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
     return rows
 
 
+def cost_table(per_case: dict) -> list[dict]:
+    """What each run cost on the machine that made it: steps, wall time of its time loop, time
+    per step and MLUPS (lattice-cell updates per second, sampling included), in run order of
+    cost."""
+    rows = []
+    for name, d in per_case.items():
+        steps, wall = d.get("steps"), d.get("wall_time_s")
+        if not steps or wall is None:
+            continue
+        rows.append({"case": name, "profile": d.get("profile", ""), "Re_target": d.get("Re_target"),
+                     "steps": steps, "wall_time_s": wall, "ms_per_step": 1e3 * wall / steps,
+                     "mlups": d.get("mlups")})
+    rows.sort(key=lambda r: -r["wall_time_s"])
+    return rows
+
+
 def critical_interval(per_case: dict, factor: float = 10.0):
     """The Shields interval of the Re 0.12, density ratio 4 sweep across which the solids flow
     rate rises most steeply (the largest ratio between neighbouring theta), as Fig. 14 shows the
@@ -107,12 +123,15 @@ def critical_interval(per_case: dict, factor: float = 10.0):
 
 
 def write_table(rows: list[dict], path) -> None:
+    """CSV, written atomically (a temporary file in the same directory, then a rename)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="") as fh:
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+    tmp.replace(path)
 
 
 def load_case_numbers(paths) -> dict:

@@ -52,6 +52,9 @@ def _parser() -> argparse.ArgumentParser:
     lad.add_argument("--profile", action="append", help="profile of config/profiles.yaml (repeatable; default all)")
     lad.add_argument("--no-variants", action="store_true", help="without the forcing variants of config/ladder.yaml")
     lad.add_argument("-o", "--output", help="also write the rows as CSV")
+    lad.add_argument("--cost", action="store_true",
+                     help="instead: the measured cost of every case at each profile (step timed per bed variant)")
+    lad.add_argument("--steps", type=int, default=10, help="steps timed per bed variant with --cost (default 10)")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     return p
@@ -189,13 +192,20 @@ def cmd_ladder(args) -> int:
     import io
 
     from .cases import get, load_profiles
-    from .ladder import format_rows, rung_errors
+    from .ladder import case_costs, format_costs, format_rows, rung_errors
 
     profiles = load_profiles()
     if args.profile:
         profiles = {n: get(n, profiles, "profile") for n in args.profile}
-    rows = rung_errors(profiles, variants=not args.no_variants)
-    print(format_rows(rows))
+    if args.cost:
+        rows = []
+        for name in profiles:
+            part = case_costs(name, steps=args.steps, progress=print)
+            print(format_costs(part))
+            rows += part
+    else:
+        rows = rung_errors(profiles, variants=not args.no_variants)
+        print(format_rows(rows))
     if args.output:
         buf = io.StringIO()
         w = csv.DictWriter(buf, fieldnames=list(rows[0]))

@@ -74,3 +74,55 @@ def format_rows(rows: list[dict]) -> str:
         lines.append(f"{r['rung']:14s} {r['a']:4.0f} {r['iterations']:4d} {r['L']:4d} {r['phi']:6.3f} "
                      f"{100 * r['drag_error']:+10.2f}% {100 * r['residual_over_U']:10.1f}%")
     return "\n".join(lines)
+
+
+def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=None) -> list[dict]:
+    """What every run of config/cases.yaml costs at a profile on this machine: the coupled step is
+    timed over `steps` steps (after `warmup`, which includes compilation) once per bed variant (0,
+    +1, -1 sphere layers: the grid and the sphere count), on the first case with that variant,
+    and multiplied by each case's number of steps. The step's cost does not depend on theta or Re
+    beyond the collisions (under a tenth of the step at every rung, `python -m solver bench`)."""
+    import tempfile
+    import time
+
+    from .bed import generate, load_bed_config
+    from .cases import bed_config_overrides, case_scene, get, load_cases, load_profiles
+    from .io import write_netcdf
+    from .scene import load_scene
+    from .step import Step
+
+    prof = get(profile_name, load_profiles(), "profile")
+    runs = {n: c for n, c in load_cases().items() if "same_as" not in c}
+    per_step: dict[int, tuple[float, str, float]] = {}
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, c in runs.items():
+            layers = c["extra_layers"]
+            bed = Path(tmp) / f"bed{layers}.nc"
+            if layers not in per_step:
+                ds = generate(load_bed_config(bed_config_overrides(c, prof)), progress=False)
+                write_netcdf(ds, bed)
+                h = float(ds.attrs["bed_height"])
+                st = Step(load_scene(case_scene(name, profile_name, str(bed), h)))
+                st(warmup)
+                t = time.perf_counter()
+                st(steps)
+                per_step[layers] = ((time.perf_counter() - t) / steps, name, h)
+                if progress:
+                    progress(f"{profile_name}: {1e3 * per_step[layers][0]:.1f} ms per step with {layers:+d} layers "
+                             f"({len(st.spheres)} spheres, grid {st.fluid.nx}x{st.fluid.ny}x{st.fluid.nz}; timed on {name})")
+            sec, timed_on, h = per_step[layers]
+            s = case_scene(name, profile_name, str(bed), h)["run"]["steps"]
+            rows.append({"case": name, "profile": profile_name, "Re_target": c["Re"], "extra_layers": layers,
+                         "steps": s, "ms_per_step": 1e3 * sec, "timed_on": timed_on, "hours": s * sec / 3600})
+    return rows
+
+
+def format_costs(rows: list[dict]) -> str:
+    lines = [f"{'case':22s} {'Re':>5s} {'layers':>6s} {'steps':>9s} {'ms/step':>8s} {'hours':>8s}"]
+    for r in rows:
+        lines.append(f"{r['case']:22s} {r['Re_target']:5.2f} {r['extra_layers']:+6d} {r['steps']:9d} "
+                     f"{r['ms_per_step']:8.1f} {r['hours']:8.2f}")
+    total = sum(r["hours"] for r in rows)
+    lines.append(f"{len(rows)} runs: {total:.1f} h ({total / 24:.1f} days) on this machine")
+    return "\n".join(lines)

@@ -102,3 +102,22 @@ def test_numbers_table_and_critical_interval():
     assert rows[("theta", "B")]["relative_difference"] == pytest.approx(0.0)
     assert rows[("critical_theta_low", "sweep Re 0.12")]["ours"] == 0.10
     assert rows[("Re", "A")]["ours"] is None  # not run: no number, no difference
+
+
+def test_cost_table_and_atomic_csv(tmp_path):
+    """Per-run cost: time per step from wall time and steps, most expensive first; runs without a
+    wall time are left out; the CSV is written whole or not at all."""
+    import csv
+
+    from analysis.numbers import cost_table, write_table
+
+    per_case = {"A": {"profile": "quick", "Re_target": 0.12, "steps": 4500, "wall_time_s": 58.5, "mlups": 8.3},
+                "R": {"profile": "quick", "Re_target": 0.02, "steps": 27000, "wall_time_s": 351.0, "mlups": 8.3},
+                "X": {"profile": "quick", "steps": 0, "wall_time_s": None}}
+    rows = cost_table(per_case)
+    assert [r["case"] for r in rows] == ["R", "A"]
+    assert rows[1]["ms_per_step"] == pytest.approx(13.0)
+    write_table(rows, tmp_path / "costs.csv")
+    assert [p.name for p in tmp_path.iterdir()] == ["costs.csv"]
+    back = list(csv.DictReader(open(tmp_path / "costs.csv")))
+    assert back[0]["case"] == "R" and float(back[0]["ms_per_step"]) == pytest.approx(13.0)

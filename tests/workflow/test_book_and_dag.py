@@ -64,6 +64,8 @@ def test_smoke_pipeline_end_to_end(tmp_path):
             assert (figs / f"fig{n:02d}.{ext}").stat().st_size > 0
     meta = json.loads((figs / "fig02.json").read_text())
     assert meta["rule"] == "figure" and "A" in meta["inputs"] and meta["caption"]
+    costs = list(csv.DictReader(open(tmp_path / "smoke" / "costs.csv")))
+    assert sorted(r["case"] for r in costs) == ["A", "B", "C"] and all(float(r["ms_per_step"]) > 0 for r in costs)
     rows = list(csv.DictReader(open(tmp_path / "smoke" / "numbers.csv")))
     ours = {(r["quantity"], r["case"]): r["ours"] for r in rows}
     assert float(ours[("Re", "B")]) > 0 and float(ours[("theta", "C")]) > 0
