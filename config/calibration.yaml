@@ -16,6 +16,18 @@ entries:
 - kernel: roma3
   dtype: float64
   nu: 0.1
+  a_g: 5.604356741360075
+  a: 5.999977278001593
+  L: 24
+  iterations: 1
+  spacing: 0.7
+  steps: 3044
+  residual_over_U: 0.03299211172601444
+  command: python -m solver calibrate --a 6.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 1 --spacing 0.7
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
   a_g: 2.4808842820879584
   a: 2.999982631878015
   L: 12

@@ -12,3 +12,4 @@ relax_times: 16      # run length in viscous box times L^2 / (4 pi^2 nu); the ca
 variants:
   - {a: 3.0, iterations: 2}
   - {a: 3.0, iterations: 3}
+  - {a: 6.0, iterations: 1}
