@@ -68,12 +68,20 @@ def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = Tr
     return rows
 
 
-def format_rows(rows: list[dict]) -> str:
-    lines = [f"{'rung':14s} {'a':>4s} {'iter':>4s} {'L':>4s} {'phi':>6s} {'drag error':>11s} {'residual/U':>11s}"]
+def _text_table(columns, rows) -> list[str]:
+    """Fixed-width text table: columns are (title, width, format of one row)."""
+    lines = [" ".join(f"{t:>{w}s}" if i else f"{t:{w}s}" for i, (t, w, _) in enumerate(columns))]
     for r in rows:
-        lines.append(f"{r['rung']:14s} {r['a']:4.0f} {r['iterations']:4d} {r['L']:4d} {r['phi']:6.3f} "
-                     f"{100 * r['drag_error']:+10.2f}% {100 * r['residual_over_U']:10.1f}%")
-    return "\n".join(lines)
+        lines.append(" ".join(f"{f(r):>{w}s}" if i else f"{f(r):{w}s}" for i, (_, w, f) in enumerate(columns)))
+    return lines
+
+
+def format_rows(rows: list[dict]) -> str:
+    return "\n".join(_text_table([
+        ("rung", 14, lambda r: r["rung"]), ("a", 4, lambda r: f"{r['a']:.0f}"),
+        ("iter", 4, lambda r: f"{r['iterations']}"), ("L", 4, lambda r: f"{r['L']}"),
+        ("phi", 6, lambda r: f"{r['phi']:.3f}"), ("drag error", 11, lambda r: f"{100 * r['drag_error']:+.2f}%"),
+        ("residual/U", 11, lambda r: f"{100 * r['residual_over_U']:.1f}%")], rows))
 
 
 def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=None) -> list[dict]:
@@ -119,10 +127,10 @@ def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=Non
 
 
 def format_costs(rows: list[dict]) -> str:
-    lines = [f"{'case':22s} {'Re':>5s} {'layers':>6s} {'steps':>9s} {'ms/step':>8s} {'hours':>8s}"]
-    for r in rows:
-        lines.append(f"{r['case']:22s} {r['Re_target']:5.2f} {r['extra_layers']:+6d} {r['steps']:9d} "
-                     f"{r['ms_per_step']:8.1f} {r['hours']:8.2f}")
+    lines = _text_table([
+        ("case", 22, lambda r: r["case"]), ("Re", 5, lambda r: f"{r['Re_target']:.2f}"),
+        ("layers", 6, lambda r: f"{r['extra_layers']:+d}"), ("steps", 9, lambda r: f"{r['steps']}"),
+        ("ms/step", 8, lambda r: f"{r['ms_per_step']:.1f}"), ("hours", 8, lambda r: f"{r['hours']:.2f}")], rows)
     total = sum(r["hours"] for r in rows)
     lines.append(f"{len(rows)} runs: {total:.1f} h ({total / 24:.1f} days) on this machine")
     return "\n".join(lines)
