@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 from .kernels import ibm as K
@@ -133,7 +134,7 @@ class SphereBoundary:
         Uf[:] = 0.0
         for it in range(self.iterations):
             K.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, FL, dF)
-            K.spread(dF, self.dV, i0, wts, zp, order, starts, field)
+            K.spread(dF, self.dV, i0, wts, zp, order, starts, field, numba.get_num_threads())
             if it < self.iterations - 1 or interpolate_last:
                 # u = u* + f / (2 rho): the correction needs the spread field only
                 K.interpolate(field, i0, wts, zp, Uf)
@@ -155,9 +156,9 @@ class SphereBoundary:
         K.bucket_by_plane(self.i0, self.m, fluid.nz, zp, self.order, self.starts)
         # the previous step's force has been applied by the stream-collide: clear it where it
         # was spread, then mark this step's supports and compute u* there
-        K.clear_marked(self.mask, fluid.field)
+        K.clear_marked(self.mask, fluid.field, numba.get_num_threads())
         K.mark_supports(self.i0, self.m, zp, self.mask)
-        K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar)
+        K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar, numba.get_num_threads())
         K.interpolate(self.ustar, self.i0, self.wts, zp, self.Ustar)
         self._iterate(self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
                       self.starts, fluid.field, rho, residual)

@@ -130,7 +130,7 @@ def format_costs(rows: list[dict]) -> str:
     lines = _text_table([
         ("case", 22, lambda r: r["case"]), ("Re", 5, lambda r: f"{r['Re_target']:.2f}"),
         ("layers", 6, lambda r: f"{r['extra_layers']:+d}"), ("steps", 9, lambda r: f"{r['steps']}"),
-        ("ms/step", 8, lambda r: f"{r['ms_per_step']:.1f}"), ("hours", 8, lambda r: f"{r['hours']:.2f}")], rows)
+        ("ms/step", 8, lambda r: f"{r['ms_per_step']:.1f}"), ("hours", 8, lambda r: f"{r['hours']:.3g}")], rows)
     total = sum(r["hours"] for r in rows)
     lines.append(f"{len(rows)} runs: {total:.1f} h ({total / 24:.1f} days) on this machine")
     return "\n".join(lines)

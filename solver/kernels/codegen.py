@@ -35,7 +35,7 @@ FORCE_MODES = ("none", "uniform", "field")
 # on a busy machine, of waiting for a descheduled thread at the barrier) dominates: such
 # grids get a serial kernel.
 PARALLEL_MIN_CELLS = 16384
-GENERATOR_VERSION = "5"
+GENERATOR_VERSION = "6"
 
 
 def _lin(coeffs, names):
@@ -82,7 +82,9 @@ def _cell(p: str, force: str, k: _Consts) -> list[str]:
             L.append(f"{p}u{ax} = j{ax} * inv")
     else:
         for a, ax in enumerate("xyz"):
-            src = f"g{ax} + field[{a}, z, y, x]" if force == "field" else f"g{ax}"
+            # flat, unsigned index into the field, as for the stores (module note), and in the
+            # lattice's dtype so that a float32 lattice does not compute its forcing in float64
+            src = f"g{ax} + DT(fv[np.uint64(row + {a} * PLANE + x)])" if force == "field" else f"g{ax}"
             L.append(f"{p}F{ax} = {src}")
             L.append(f"{p}u{ax} = (j{ax} + {k('0.5')} * F{ax}) * inv")
         L.append(f"{p}uF3 = {k('3.0')} * (ux * Fx + uy * Fy + uz * Fz)")
@@ -147,6 +149,7 @@ def generate(shape: tuple[int, int, int], force: str, dtype: str, omega_p: float
         "    gy = DT(g[1])",
         "    gz = DT(g[2])",
         "    ho = h_out.reshape(-1)",
+        "    fv = field.reshape(-1)",
         "    for zz in prange(NZ):",
         "        z = np.int64(zz)",
         "        buf = np.empty((19, NX), dtype=DT)",

@@ -29,6 +29,15 @@ BLOCK = 512
 
 
 @njit(cache=True, inline="always")
+def _dealt(slot, per, nthreads):
+    """The work item (z-chunk or plane) that parallel slot `slot` takes when items are dealt
+    round-robin: prange hands each thread a contiguous block of `per` slots, and the bed fills
+    the lower planes only, so plane order would leave the upper threads idle (measured: the
+    spreading ran at one thread's speed). Items >= the item count are empty slots."""
+    return (slot % per) * nthreads + slot // per
+
+
+@njit(cache=True, inline="always")
 def delta1(r, kind):
     """1-D regularized delta: kind 0 the 3-point kernel of Roma, Peskin & Berger (1999),
     kind 1 Peskin's (2002) 4-point kernel."""
@@ -110,10 +119,15 @@ def bucket_by_plane(i0, m, nz, z_periodic, order, starts):
 
 
 @njit(cache=True, parallel=True)
-def clear_marked(mask, field):
-    """field = 0 and mask = 0 wherever mask is set (the previous step's supports)."""
+def clear_marked(mask, field, nt):
+    """field = 0 and mask = 0 wherever mask is set (the previous step's supports); nt is the
+    thread count (the caller's numba.get_num_threads(): calling it here defeats the cache)."""
     nz, ny, nx = mask.shape
-    for k in prange(nz):
+    per = (nz + nt - 1) // nt
+    for slot in prange(per * nt):
+        k = _dealt(slot, per, nt)
+        if k >= nz:
+            continue
         for j in range(ny):
             for i in range(nx):
                 if mask[k, j, i]:
@@ -144,14 +158,18 @@ def mark_supports(i0, m, z_periodic, mask):
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def velocity_at_marked(h, mask, z_periodic, uwall, g, u_out):
+def velocity_at_marked(h, mask, z_periodic, uwall, g, u_out, nt):
     """u* = (sum_q c_q f_q + g/2) / rho at the marked nodes, from the populations the next
     stream will deliver there (the row gather of the stream-collide, with halfway bounce-back
     and Ladd's moving-wall term; h stores f - w). The boundary force is not included: u* is the
     velocity the direct forcing corrects. Rows without a mark are skipped; a marked row is
     gathered (contiguous copies) and summed at its marked nodes only."""
     nq, nz, ny, nx = h.shape
-    for k in prange(nz):
+    per = (nz + nt - 1) // nt
+    for slot in prange(per * nt):
+        k = _dealt(slot, per, nt)
+        if k >= nz:
+            continue
         buf = np.empty((nq, nx), dtype=h.dtype)
         for j in range(ny):
             lo = nx
@@ -229,13 +247,17 @@ def interpolate(u, i0, wts, z_periodic, out):
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def spread(F, dV, i0, wts, z_periodic, order, starts, field):
+def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
     """field(x) += sum_L F_L dV delta(x - X_L), in parallel over chunks of CHUNK_PLANES planes
     (see the module docstring for why this is race-free and reproducible)."""
     nz, ny, nx = field.shape[1], field.shape[2], field.shape[3]
     m = wts.shape[2]
     nchunks = (nz + CHUNK_PLANES - 1) // CHUNK_PLANES
-    for ch in prange(nchunks):
+    per = (nchunks + nt - 1) // nt
+    for slot in prange(per * nt):
+        ch = _dealt(slot, per, nt)
+        if ch >= nchunks:
+            continue
         ii = np.empty(4, dtype=np.int64)
         jj = np.empty(4, dtype=np.int64)
         z0 = ch * CHUNK_PLANES

@@ -107,3 +107,39 @@ def test_calibration_table_lookup_and_refusal():
         a_g_for(6.0, 0.05)
     with pytest.raises(SceneError, match="outside the calibration table"):
         a_g_for(8.0, 0.1)
+
+
+def test_spreading_is_bit_identical_whatever_the_threads():
+    """The z-chunks are dealt round-robin to the threads (the bed fills the lower planes only),
+    but each chunk sums its points in the same order whoever runs it: the spread field is the same
+    bit for bit for any thread count, and equals a plain serial spread to round-off."""
+    import numba
+
+    from solver.kernels import ibm as K
+
+    rng = np.random.default_rng(3)
+    nz, ny, nx, m = 40, 12, 14, 3
+    X = rng.uniform([0, 0, 2.0], [nx, ny, 16.0], size=(500, 3))  # lower planes only, like a bed
+    F = rng.normal(size=(500, 3))
+    i0 = np.empty((500, 3), dtype=np.int64)
+    wts = np.empty((500, 3, m))
+    K.support_weights(X, 0, i0, wts)
+    order = np.empty(500, dtype=np.int64)
+    starts = np.empty(nz + m, dtype=np.int64)
+    K.bucket_by_plane(i0, m, nz, False, order, starts)
+    fields = []
+    for threads, nt in ((1, 1), (numba.config.NUMBA_NUM_THREADS, numba.config.NUMBA_NUM_THREADS), (1, 3)):
+        numba.set_num_threads(threads)
+        f = np.zeros((3, nz, ny, nx))
+        K.spread(F, 0.7, i0, wts, False, order, starts, f, nt)
+        fields.append(f)
+    numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+    assert all(np.array_equal(fields[0], f) for f in fields[1:])
+    ref = np.zeros((3, nz, ny, nx))
+    for L in range(500):
+        for a in range(m):
+            for b in range(m):
+                for c in range(m):
+                    d = wts[L, 2, a] * wts[L, 1, b] * wts[L, 0, c] * 0.7
+                    ref[:, i0[L, 2] + a, (i0[L, 1] + b) % ny, (i0[L, 0] + c) % nx] += d * F[L]
+    assert np.allclose(fields[0], ref, rtol=0, atol=1e-13)
