@@ -188,9 +188,6 @@ def cmd_calibrate(args) -> int:
 
 
 def cmd_ladder(args) -> int:
-    import csv
-    import io
-
     from .cases import get, load_profiles
     from .ladder import case_costs, format_costs, format_rows, rung_errors
 
@@ -207,15 +204,9 @@ def cmd_ladder(args) -> int:
         rows = rung_errors(profiles, variants=not args.no_variants)
         print(format_rows(rows))
     if args.output:
-        buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-        out = Path(args.output)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_name(f".{out.name}.tmp")
-        tmp.write_text(buf.getvalue())
-        tmp.replace(out)  # atomic: a reader never sees half a table
+        from .io import write_csv
+
+        write_csv(rows, args.output)
     return 0
 
 

@@ -1,6 +1,7 @@
 """Datasets: building xarray datasets with units and long names, and atomic netCDF writes."""
 from __future__ import annotations
 
+import csv
 import os
 import subprocess
 import tempfile
@@ -34,20 +35,36 @@ def variable(dims, data, units: str, long_name: str) -> xr.Variable:
     return xr.Variable(dims, np.asarray(data), attrs={"units": units, "long_name": long_name})
 
 
-def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write compressed netCDF4 atomically: to a temporary file in the target directory, then
-    os.replace, so a reader (or a killed run) never sees a half-written file."""
+def _atomic_write(path, write) -> Path:
+    """write(tmp) to a temporary file in the target directory, then os.replace it onto path, so a
+    reader (or a killed run) never sees a half-written file; the temporary is removed on failure."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    enc = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
-           if np.issubdtype(ds[name].dtype, np.number)}
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     os.close(fd)
     try:
-        ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=enc)
+        write(tmp)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
     return path
+
+
+def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write compressed netCDF4 atomically."""
+    enc = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
+           if np.issubdtype(ds[name].dtype, np.number)}
+    return _atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=enc))
+
+
+def write_csv(rows: list[dict], path: str | os.PathLike) -> Path:
+    """Write rows (dicts with the same keys) as CSV atomically."""
+    def write(tmp):
+        with open(tmp, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+
+    return _atomic_write(path, write)

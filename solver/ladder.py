@@ -101,26 +101,29 @@ def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=Non
 
     prof = get(profile_name, load_profiles(), "profile")
     runs = {n: c for n, c in load_cases().items() if "same_as" not in c}
-    per_step: dict[int, tuple[float, str, float]] = {}
+    heights: dict[int, float] = {}
+    per_step: dict[int, tuple[float, str]] = {}
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, c in runs.items():
             layers = c["extra_layers"]
             bed = Path(tmp) / f"bed{layers}.nc"
-            if layers not in per_step:
+            if layers not in heights:
                 ds = generate(load_bed_config(bed_config_overrides(c, prof)), progress=False)
                 write_netcdf(ds, bed)
-                h = float(ds.attrs["bed_height"])
-                st = Step(load_scene(case_scene(name, profile_name, str(bed), h)))
+                heights[layers] = float(ds.attrs["bed_height"])
+            scene = case_scene(name, profile_name, str(bed), heights[layers])
+            if layers not in per_step:
+                st = Step(load_scene(scene))
                 st(warmup)
                 t = time.perf_counter()
                 st(steps)
-                per_step[layers] = ((time.perf_counter() - t) / steps, name, h)
+                per_step[layers] = ((time.perf_counter() - t) / steps, name)
                 if progress:
                     progress(f"{profile_name}: {1e3 * per_step[layers][0]:.1f} ms per step with {layers:+d} layers "
                              f"({len(st.spheres)} spheres, grid {st.fluid.nx}x{st.fluid.ny}x{st.fluid.nz}; timed on {name})")
-            sec, timed_on, h = per_step[layers]
-            s = case_scene(name, profile_name, str(bed), h)["run"]["steps"]
+            sec, timed_on = per_step[layers]
+            s = scene["run"]["steps"]
             rows.append({"case": name, "profile": profile_name, "Re_target": c["Re"], "extra_layers": layers,
                          "steps": s, "ms_per_step": 1e3 * sec, "timed_on": timed_on, "hours": s * sec / 3600})
     return rows
