@@ -264,6 +264,8 @@ def _bed_results(ds, scene, step):
             series.append(float("nan"))
     ds["gamma0_t"] = variable(("time",), np.array(series), "per time step",
                               "shear rate fitted to each sample's interstitial profile (same z range as gamma0)")
-    ds["k_star"] = variable(("time",), ds.kp_mean.values / (a * g0) ** 2, "1",
+    # no measurable shear (a run of a few steps) leaves k* undefined, not infinite
+    k_star = ds.kp_mean.values / (a * g0) ** 2 if g0 > 0 else np.full(ds.sizes["time"], np.nan)
+    ds["k_star"] = variable(("time",), k_star, "1",
                             "mean particle kinetic energy <k_p*> = <|u_p|^2> / 2 / (a gamma0)^2")
     ds.attrs.update({"average_from": int(dg["average_from"]), "shear_fit_z": [z_lo, z_hi]})
