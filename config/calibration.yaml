@@ -28,6 +28,34 @@ entries:
 - kernel: roma3
   dtype: float64
   nu: 0.1
+  a_g: 2.4618537658370885
+  a: 3.000009355267899
+  L: 12
+  iterations: 1
+  spacing: 0.7
+  scaling: row_sum
+  fraction: 0.9
+  steps: 1011
+  residual_over_U: 0.031756624711784295
+  command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 5.556343398111382
+  a: 6.000335059424126
+  L: 24
+  iterations: 1
+  spacing: 0.7
+  scaling: row_sum
+  fraction: 0.9
+  steps: 3106
+  residual_over_U: 0.008288884773938174
+  command: python -m solver calibrate --a 6.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
   a_g: 2.4808842820879584
   a: 2.999982631878015
   L: 12
@@ -36,6 +64,18 @@ entries:
   steps: 995
   residual_over_U: 0.04560780309642984
   command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 2 --spacing 0.7
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 5.568016944613968
+  a: 6.000225104422814
+  L: 24
+  iterations: 2
+  spacing: 0.7
+  steps: 3091
+  residual_over_U: 0.014267283129460772
+  command: python -m solver calibrate --a 6.0 --nu 0.1 --kernel roma3 --dtype float64
     --box 4.0 --iterations 2 --spacing 0.7
 - kernel: roma3
   dtype: float64

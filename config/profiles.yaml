@@ -48,5 +48,9 @@ profiles:
     snapshots: 30
     checkpoints: 300
     dtype: float64
-    iterations: 3
+    # one row-sum-scaled forcing pass: the dense-array drag of three plain passes (python -m
+    # solver ladder: within 0.1% up to phi 0.33) for about two thirds of their cost
+    iterations: 1
+    scaling: row_sum
+    fraction: 0.9
     mach_max: 0.3

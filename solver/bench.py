@@ -116,7 +116,7 @@ def format_table(res: dict) -> str:
                      f"{res['bed_step_s'] * 1e3:.0f} ms = IBM {res['bed_step_ibm_s'] * 1e3:.0f} + fluid "
                      f"{res['bed_step_fluid_s'] * 1e3:.0f} + particles {res['bed_step_particles_s'] * 1e3:.0f}")
     if "ibm_step_s" in res:
-        lines.append(f"immersed boundary, 286 spheres ({res['ibm_points']} points, 3 iterations): "
+        lines.append(f"immersed boundary, 286 spheres ({res['ibm_points']} points, {res['ibm_forcing']}): "
                      f"{res['ibm_point_updates_per_s']:.3g} point updates/s, {res['ibm_step_s'] * 1e3:.1f} ms/step "
                      f"({res['ibm_over_fluid_step']:.2f} of the fluid step); coupled step {res['coupled_mlups']:.1f} MLUPS")
     return "\n".join(lines)
@@ -174,7 +174,8 @@ def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
 
 def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
     """The immersed-boundary forcing for the paper's 286 spheres (a = 6, calibrated a_g) on the
-    paper's grid, with 3 forcing iterations, and the coupled fluid + IBM step."""
+    paper's grid, with the paper profile's forcing (passes, scaling), and the coupled fluid +
+    IBM step."""
     import xarray as xr
 
     from .bed import generate, load_bed_config
@@ -185,7 +186,11 @@ def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
     a = 6.0
     x = np.column_stack([ds.x, ds.y, ds.z]) * a
     fl = Fluid(PAPER_GRID, nu=0.1, wall_velocity_top=(0.01, 0.0), force_field=True)
-    ib = SphereBoundary(a_g_for(a, 0.1), iterations=3)
+    from .cases import load_profiles
+
+    p = load_profiles()["paper"]
+    forcing = {"iterations": p["iterations"], "scaling": p.get("scaling", "none"), "fraction": p.get("fraction", 0.9)}
+    ib = SphereBoundary(a_g_for(a, 0.1, **forcing), **forcing)
     v = np.zeros_like(x)
     w = np.zeros_like(x)
     ib.force(fl, x, v, w)  # compile
@@ -201,12 +206,14 @@ def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
     npts = len(x) * len(ib.normals)
     cells = PAPER_GRID[0] * PAPER_GRID[1] * PAPER_GRID[2]
     return {"ibm_points": npts, "ibm_point_updates_per_s": npts * steps / t_ibm,
+            "ibm_forcing": f"{forcing['iterations']} pass(es)"
+                           + (f", {forcing['scaling']} scaling {forcing['fraction']:g}" if forcing["scaling"] != "none" else ""),
             "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
 
 
 def bed_step(bed_path, steps: int = 10) -> dict:
     """The coupled step of case B at the paper's settings (a = 6, nu = 0.1, 286 spheres on the
-    120 x 60 x 120 grid, 3 forcing iterations, collisions and lubrication), timed part by part
+    120 x 60 x 120 grid, the paper profile's forcing, collisions and lubrication), timed part by part
     after the bed has been sheared for a few steps."""
     import xarray as xr
 

@@ -52,11 +52,11 @@ def _run_fixed_sphere(fl, ib, L, steps, residual_last=True, progress=None):
 
 
 def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, g=1e-6,
-            relax_times=6.0, progress=None):
+            relax_times=6.0, progress=None, scaling="none", fraction=0.9):
     """Run the periodic-array problem to steady state; returns a dict with the hydrodynamic
     radius, the drag, the superficial velocity and the no-slip residual."""
     fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True)
-    ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations)
+    ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations, scaling=scaling, fraction=fraction)
     # the box's momentum relaxes on tau = rho L^3 / (6 pi mu a K): the fluid mass over the drag
     # coefficient; relax_times of it leave exp(-6) ~ 2.5e-3 of the transient
     tau = L**3 / (6 * math.pi * nu * a_g * float(analytic.sangani_acrivos_K(2 * a_g / L)))
@@ -67,14 +67,15 @@ def measure(a_g, L, nu=0.1, kernel="roma3", dtype="float64", iterations=3, spaci
     U = float(u[0].mean())
     drag = g * L**3  # steady-state momentum balance
     return {"a_g": float(a_g), "L": int(L), "nu": float(nu), "kernel": kernel, "dtype": dtype,
-            "iterations": int(iterations), "spacing": float(spacing), "steps": steps,
+            "iterations": int(iterations), "spacing": float(spacing), **_forcing_keys(scaling, fraction),
+            "steps": steps,
             "a": analytic.hydrodynamic_radius(drag, L, nu, U), "U": U,
             "drag_ibm_over_fLcube": float(F[0, 0] / drag), "residual_over_U": res / U,
             "wall_time_s": time.perf_counter() - t0}
 
 
 def measure_quasi_steady(a_g, L, a_expected, nu=0.1, kernel="roma3", dtype="float64", iterations=3,
-                         spacing=0.7, re_p=0.01, relax_times=8.0):
+                         spacing=0.7, re_p=0.01, relax_times=8.0, scaling="none", fraction=0.9):
     """Hydrodynamic radius from the IBM force and the box-mean velocity after relax_times viscous
     times L^2 / (4 pi^2 nu), starting from the uniform velocity that the drag of a sphere of
     radius a_expected implies (see the module docstring). The body force is chosen for the
@@ -90,7 +91,7 @@ def measure_quasi_steady(a_g, L, a_expected, nu=0.1, kernel="roma3", dtype="floa
     # the mean velocity of the box is U0 with the sphere's interior at rest, as it will be
     u[0] = np.where(r2 > a_g**2, U0 * L**3 / (L**3 - 4 / 3 * math.pi * a_g**3), 0.0)
     fl.initialize(None, u)
-    ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations)
+    ib = SphereBoundary(a_g, spacing=spacing, kernel=kernel, iterations=iterations, scaling=scaling, fraction=fraction)
     steps = int(relax_times * L * L / (4 * math.pi**2 * nu))
     t0 = time.perf_counter()
     _run_fixed_sphere(fl, ib, L, steps, residual_last=False)
@@ -111,28 +112,57 @@ def load_table(path: Path = TABLE) -> list[dict]:
     return data.get("entries", [])
 
 
+def _forcing_keys(scaling, fraction) -> dict:
+    """The table keys of the forcing's scaling: none for plain forcing (entries without them are
+    plain), the scaling and its fraction otherwise."""
+    return {} if scaling == "none" else {"scaling": scaling, "fraction": float(fraction)}
+
+
+def _same_forcing(e, kernel, dtype, nu, iterations, spacing, scaling, fraction) -> bool:
+    return (e["kernel"] == kernel and e["dtype"] == dtype and math.isclose(e["nu"], nu)
+            and e["iterations"] == iterations and math.isclose(e["spacing"], spacing)
+            and e.get("scaling", "none") == scaling and math.isclose(e.get("fraction", fraction), fraction))
+
+
 def add_entry(entry: dict, command: str, path: Path = TABLE) -> None:
+    keys = ("kernel", "dtype", "nu", "iterations", "spacing")
+    forcing = (entry.get("scaling", "none"), entry.get("fraction", 0.9))
     entries = [e for e in load_table(path)
-               if not all(e[k] == entry[k] for k in ("kernel", "dtype", "nu", "a_g", "iterations", "spacing"))]
-    entries.append({**{k: entry[k] for k in ("kernel", "dtype", "nu", "a_g", "a", "L", "iterations", "spacing",
-                                              "steps", "residual_over_U")}, "command": command})
-    entries.sort(key=lambda e: (e["kernel"], e["dtype"], e["nu"], e["iterations"], e["spacing"], e["a_g"]))
+               if not (_same_forcing(e, *(entry[k] for k in keys), *forcing) and e["a_g"] == entry["a_g"])]
+    entries.append({**{k: entry[k] for k in ("kernel", "dtype", "nu", "a_g", "a", "L", "iterations", "spacing")},
+                    **_forcing_keys(*forcing), "steps": entry["steps"], "residual_over_U": entry["residual_over_U"],
+                    "command": command})
+    entries.sort(key=lambda e: (e["kernel"], e["dtype"], e["nu"], e["iterations"], e["spacing"],
+                                e.get("scaling", "none"), e.get("fraction", 0.0), e["a_g"]))
     text = ("# Hydrodynamic radius a for input radius a_g (solver/calibration.py); made by the\n"
             "# command stored with each entry. Lattice units.\n")
     Path(path).write_text(text + yaml.safe_dump({"entries": entries}, sort_keys=False))
 
 
-def a_g_for(a, nu, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, path: Path = TABLE) -> float:
-    """Input radius that gives hydrodynamic radius a, interpolated linearly in the table between
-    entries with the same kernel, dtype, nu, forcing iterations and point spacing; never
-    extrapolated."""
-    rows = sorted((e["a"], e["a_g"]) for e in load_table(path)
-                  if e["kernel"] == kernel and e["dtype"] == dtype and math.isclose(e["nu"], nu)
-                  and e["iterations"] == iterations and math.isclose(e["spacing"], spacing))
+def calibrate_command(a, nu, kernel, dtype, iterations, spacing, scaling="none", fraction=0.9, box=None) -> str:
+    """The `python -m solver calibrate` command line that makes an entry (options at their
+    defaults left out)."""
     cmd = f"python -m solver calibrate --a {a} --nu {nu} --kernel {kernel} --dtype {dtype}"
+    if box is not None:
+        cmd += f" --box {box}"
     if (iterations, spacing) != (3, 0.7):
         cmd += f" --iterations {iterations} --spacing {spacing}"
+    if scaling != "none":
+        cmd += f" --scaling {scaling} --fraction {fraction}"
+    return cmd
+
+
+def a_g_for(a, nu, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, path: Path = TABLE,
+            scaling="none", fraction=0.9) -> float:
+    """Input radius that gives hydrodynamic radius a, interpolated linearly in the table between
+    entries with the same kernel, dtype, nu, forcing iterations, point spacing and scaling; never
+    extrapolated."""
+    rows = sorted((e["a"], e["a_g"]) for e in load_table(path)
+                  if _same_forcing(e, kernel, dtype, nu, iterations, spacing, scaling, fraction))
+    cmd = calibrate_command(a, nu, kernel, dtype, iterations, spacing, scaling, fraction)
     what = f"nu = {nu}, kernel {kernel}, {dtype}, {iterations} iterations, spacing {spacing}"
+    if scaling != "none":
+        what += f", {scaling} scaling (fraction {fraction})"
     if not rows:
         raise SceneError(f"no hydrodynamic-radius calibration for {what}; make it with: {cmd}")
     ha = np.array([r[0] for r in rows])
@@ -146,14 +176,15 @@ def a_g_for(a, nu, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, p
 
 
 def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=CAL_TOL, log=print,
-              iterations=3, spacing=0.7):
+              iterations=3, spacing=0.7, scaling="none", fraction=0.9):
     """Find a_g whose hydrodynamic radius is a (secant iterations on a - a_g), in a box of side
     ~box_over_a * a; returns the final measurement."""
     L = int(round(box_over_a * a))
     a_g = a - 0.4  # Ladd: a - a_g is typically half a lattice spacing or less
     prev = None
     for _ in range(6):
-        m = measure(a_g, L, nu, kernel, dtype, iterations=iterations, spacing=spacing)
+        m = measure(a_g, L, nu, kernel, dtype, iterations=iterations, spacing=spacing, scaling=scaling,
+                    fraction=fraction)
         log(f"a_g = {a_g:.4f}: a = {m['a']:.4f} (L = {L}, {m['steps']} steps, {m['wall_time_s']:.1f} s)")
         if abs(m["a"] - a) < tol:
             return m

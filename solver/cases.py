@@ -106,7 +106,8 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
         "fluid": {"nu": nu, "dtype": prof.get("dtype", "float64")},
         "particles": {
             "radius": a, "density_ratio": rr, "gravity": [0.0, 0.0, -g],
-            "ibm": {"iterations": prof.get("iterations", 3)},
+            "ibm": {"iterations": prof.get("iterations", 3), "scaling": prof.get("scaling", "none"),
+                    "fraction": prof.get("fraction", 0.9)},
             "bed": {"path": str(bed_path)},
             "collisions": {"enabled": True, "restitution": case["restitution"], "friction": case["friction"]},
             "lubrication": {"enabled": bool(case["lubrication"]), "delta": case["delta"], "eps": case["eps"]},

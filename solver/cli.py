@@ -40,6 +40,9 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("--box", type=float, default=4.0, help="box side in units of a (default 4)")
     k.add_argument("--iterations", type=int, default=3, help="direct-forcing iterations per step (default 3)")
     k.add_argument("--spacing", type=float, default=0.7, help="surface-point spacing (default 0.7)")
+    k.add_argument("--scaling", default="none", choices=["none", "row_sum"],
+                   help="scale each point's correction by fraction / its row sum (default none)")
+    k.add_argument("--fraction", type=float, default=0.9, help="fraction of the row-sum scaling (default 0.9)")
     cs = sub.add_parser("case", help="run a case of the paper (config/cases.yaml) at a fidelity profile")
     cs.add_argument("case", help="case name, e.g. B")
     cs.add_argument("--profile", default="quick", help="profile of config/profiles.yaml (default quick)")
@@ -144,11 +147,13 @@ def cmd_check(args) -> int:
         kinds = [KINDS[k] if isinstance(k, str) else int(k) for k in sphere_list(scene)[3]]
         ibm = p["ibm"]
         a_g = a_g_for(p["radius"], scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"],
-                      iterations=ibm["iterations"], spacing=ibm["spacing"])
+                      iterations=ibm["iterations"], spacing=ibm["spacing"], scaling=ibm["scaling"],
+                      fraction=ibm["fraction"])
         n_pts = len(surface_points(a_g, ibm["spacing"])[0])
         counts = ", ".join(f"{kinds.count(v)} {k}" for k, v in KINDS.items() if kinds.count(v))
         print(f"  spheres      {len(kinds)} ({counts}); a = {p['radius']:g}, a_g = {a_g:.4f}, "
-              f"{n_pts} surface points each, {ibm['kernel']}, {ibm['iterations']} forcing iterations")
+              f"{n_pts} surface points each, {ibm['kernel']}, {ibm['iterations']} forcing iterations"
+              + (f", {ibm['scaling']} scaling ({ibm['fraction']:g})" if ibm["scaling"] != "none" else ""))
         on = [m for m in ("collisions", "lubrication") if p[m]["enabled"]]
         print(f"  particle models  {', '.join(on) if on else 'none besides the fluid coupling'}; "
               f"density ratio {p['density_ratio']:g}, gravity {p['gravity']}")
@@ -173,15 +178,15 @@ def cmd_bed(args) -> int:
 
 
 def cmd_calibrate(args) -> int:
-    from .calibration import add_entry, calibrate
+    from .calibration import add_entry, calibrate, calibrate_command
+    from .errors import SceneError
 
+    if not 0.0 < args.fraction <= 1.0:
+        raise SceneError(f"calibrate: --fraction {args.fraction}; allowed: 0 < fraction <= 1")
     m = calibrate(args.a, args.nu, args.kernel, args.dtype, args.box, iterations=args.iterations,
-                  spacing=args.spacing)
-    cmd = (f"python -m solver calibrate --a {args.a} --nu {args.nu} --kernel {args.kernel} "
-           f"--dtype {args.dtype} --box {args.box}")
-    if (args.iterations, args.spacing) != (3, 0.7):
-        cmd += f" --iterations {args.iterations} --spacing {args.spacing}"
-    add_entry(m, cmd)
+                  spacing=args.spacing, scaling=args.scaling, fraction=args.fraction)
+    add_entry(m, calibrate_command(args.a, args.nu, args.kernel, args.dtype, args.iterations, args.spacing,
+                                   args.scaling, args.fraction, box=args.box))
     print(f"a = {m['a']:.4f} for a_g = {m['a_g']:.4f} (a - a_g = {m['a'] - m['a_g']:.4f}); "
           f"no-slip residual {100 * m['residual_over_U']:.2f}% of U; written to config/calibration.yaml")
     return 0

@@ -14,6 +14,24 @@ Guo forcing of the next stream-collide applies (the factor 2: a force density f 
 velocity by f / (2 rho)). With several iterations the residual is interpolated again from
 u* + f / (2 rho) and corrected.
 
+Row-sum scaling (scene key particles.ibm.scaling = row_sum; the paper profile's forcing). Spreading
+then interpolating is a symmetric operator M with non-negative entries on the point forces; a
+correction e at every point comes back as M e. Plain forcing (F = 2 rho e) removes only a
+fraction (M 1)_L ~ 0.55 of a smooth error per pass, which is why it needs several passes. Here each
+point's correction is scaled by s_L = fraction / (M 1)_L, the row sum of M at that point, found each
+step by spreading the point volumes dV and interpolating them back (one scalar spread, the
+interpolation riding along with that of u*): one pass then removes `fraction` of a smooth error
+(a diagonal, Jacobi-type preconditioning of the multi-direct-forcing iteration; Pinelli et al.
+2010, J. Comput. Phys. 229, choose the point volumes for the same partition of unity by solving
+a linear system). A uniform factor of the same size is not the same: where the supports of two
+spheres at contact (or of a sphere and a wall) overlap, the row sums are larger, and a uniform
+factor over-corrects there until the error grows without bound from step to step (measured:
+tests/unit/test_ibm.py). The fraction stays below 1 because across time steps the fluid carries
+the whole force f, twice the f/2 the correction assumes, so a smooth error is multiplied by
+1 - 2 fraction per step: 0.9 damps it by 0.8 (1 would leave it undamped). Measured (python -m
+solver ladder): one scaled pass at a = 6 gives the dense-array drag of three plain passes at
+two thirds of their cost.
+
 Force and torque on a sphere are minus the sum of what was spread,
 F_ibm = -sum_L F_L dV_L and T_ibm = -sum_L (X_L - x_p) x F_L dV_L; for a free sphere the
 equations of motion add the rate of change of the momentum of the fluid inside it (rigid-body
@@ -34,6 +52,7 @@ from .kernels.ibm import delta1  # noqa: F401  (the kernels' 1-D delta, for test
 
 KERNELS = {"roma3": 0, "peskin4": 1}
 SUPPORT = {"roma3": 3, "peskin4": 4}
+SCALINGS = ("none", "row_sum")
 
 
 def surface_points(a: float, spacing: float = 0.7):
@@ -59,11 +78,18 @@ class SphereBoundary:
     Work arrays are sized on the first call and reused, so a step allocates nothing of the
     size of the lattice or of the point set."""
 
-    def __init__(self, a_g: float, spacing: float = 0.7, kernel: str = "roma3", iterations: int = 1):
+    def __init__(self, a_g: float, spacing: float = 0.7, kernel: str = "roma3", iterations: int = 1,
+                 scaling: str = "none", fraction: float = 0.9):
         if kernel not in KERNELS:
             raise ValueError(f"kernel {kernel!r}: allowed {', '.join(KERNELS)}")
         if int(iterations) < 1:
             raise ValueError(f"iterations {iterations}: at least 1")
+        if scaling not in SCALINGS:
+            raise ValueError(f"scaling {scaling!r}: allowed {', '.join(SCALINGS)}")
+        if not 0.0 < float(fraction) <= 1.0:
+            raise ValueError(f"fraction {fraction}: allowed 0 < fraction <= 1")
+        self.scaling = scaling
+        self.fraction = float(fraction)
         self.a_g = float(a_g)
         self.normals, self.dV = surface_points(a_g, spacing)
         self.kind = KERNELS[kernel]
@@ -71,6 +97,9 @@ class SphereBoundary:
         self.iterations = int(iterations)
         self._n = None
         self._grid = None
+        # no scalar fields to interpolate beside the velocity
+        self._none = np.zeros((0, 1, 1, 1))
+        self._none_out = np.zeros((0, 0))
 
     def _allocate(self, n_spheres, fluid):
         N = n_spheres * len(self.normals)
@@ -84,6 +113,9 @@ class SphereBoundary:
             self.i0 = np.empty((N, 3), dtype=np.int64)
             self.wts = np.empty((N, 3, self.m))
             self.order = np.empty(N, dtype=np.int64)
+            # plain forcing scales every point by 1; row-sum scaling fills this each step
+            self.scale = np.ones(N)
+            self.rows = np.empty((N, 1 if self.scaling == "row_sum" else 0))
             self._n = n_spheres
         grid = (fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic)
         if self._grid != grid:
@@ -91,6 +123,8 @@ class SphereBoundary:
             self.starts = np.empty(nb + 1, dtype=np.int64)
             self.mask = np.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
             self.ustar = np.zeros((3, fluid.nz, fluid.ny, fluid.nx))
+            # the spread point volumes, only where the scaling needs them
+            self.aux = np.zeros((1 if self.scaling == "row_sum" else 0, fluid.nz, fluid.ny, fluid.nx))
             fluid.field[:] = 0.0
             self._grid = grid
 
@@ -118,26 +152,37 @@ class SphereBoundary:
             K.bucket_by_plane(i0, self.m, n, True, order, starts)
             field = np.zeros((3, n, n, n))
             FL = np.empty((N, 3))
+            scale = np.ones(N)
+            if self.scaling == "row_sum":
+                aux, rows = np.zeros((1, n, n, n)), np.empty((N, 1))
+                K.spread_weight(self.dV, i0, wts, True, order, starts, aux[0], numba.get_num_threads())
+                K.interpolate(field, aux, i0, wts, True, np.empty((N, 3)), rows)
+                self._row_scale(rows, scale)
             self._iterate(Us, np.zeros((N, 3)), np.empty((N, 3)), FL, np.empty((N, 3)), i0, wts, True, order,
-                          starts, field, rho, False)
+                          starts, field, rho, False, scale)
             F = np.empty((1, 3))
             T = np.empty((1, 3))
             K.sphere_totals(FL, self.dV, self.normals, self.a_g, F, T)
             out.append(-F[0, 0] if v[0] else -T[0, 1])
         return out[0], out[1]
 
-    def _iterate(self, Us, Ustar, Uf, FL, dF, i0, wts, zp, order, starts, field, rho, interpolate_last):
+    def _row_scale(self, rows, scale):
+        """s_L = fraction / (M 1)_L from the interpolated point volumes (module docstring)."""
+        np.divide(self.fraction, rows[:, 0], out=scale)
+
+    def _iterate(self, Us, Ustar, Uf, FL, dF, i0, wts, zp, order, starts, field, rho, interpolate_last, scale):
         """The direct-forcing iterations (Luo et al. 2007): FL accumulates the point forces,
         field the spread force; Uf ends as the interpolated field after the last spread when
-        interpolate_last (for the residual), after the one before otherwise."""
+        interpolate_last (for the residual), after the one before otherwise. Each correction
+        is scaled by the point's s_L (module docstring)."""
         FL[:] = 0.0
         Uf[:] = 0.0
         for it in range(self.iterations):
-            K.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, FL, dF)
+            K.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, scale, FL, dF)
             K.spread(dF, self.dV, i0, wts, zp, order, starts, field, numba.get_num_threads())
             if it < self.iterations - 1 or interpolate_last:
                 # u = u* + f / (2 rho): the correction needs the spread field only
-                K.interpolate(field, i0, wts, zp, Uf)
+                K.interpolate(field, self._none, i0, wts, zp, Uf, self._none_out)
 
     def force(self, fluid, x, v, w, rho=1.0, residual=True):
         """Fill fluid.field with the boundary force for the next stream-collide; return the
@@ -156,12 +201,18 @@ class SphereBoundary:
         K.bucket_by_plane(self.i0, self.m, fluid.nz, zp, self.order, self.starts)
         # the previous step's force has been applied by the stream-collide: clear it where it
         # was spread, then mark this step's supports and compute u* there
-        K.clear_marked(self.mask, fluid.field, numba.get_num_threads())
+        K.clear_marked(self.mask, fluid.field, self.aux, numba.get_num_threads())
         K.mark_supports(self.i0, self.m, zp, self.mask)
         K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar, numba.get_num_threads())
-        K.interpolate(self.ustar, self.i0, self.wts, zp, self.Ustar)
+        if self.scaling == "row_sum":
+            # the point volumes spread and interpolated back: the row sums of the forcing
+            K.spread_weight(self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux[0],
+                            numba.get_num_threads())
+        K.interpolate(self.ustar, self.aux, self.i0, self.wts, zp, self.Ustar, self.rows)
+        if self.scaling == "row_sum":
+            self._row_scale(self.rows, self.scale)
         self._iterate(self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
-                      self.starts, fluid.field, rho, residual)
+                      self.starts, fluid.field, rho, residual, self.scale)
         res = None
         if residual:
             res = float(np.abs(self.Us - (self.Ustar + self.Uf * (0.5 / rho))).max())

@@ -1,6 +1,6 @@
 """The error a rung of the fidelity ladder carries (config/profiles.yaml; measure in config/ladder.yaml).
 
-A rung sets the resolution a, the viscosity and the direct-forcing iterations. Its hydrodynamic
+A rung sets the resolution a, the viscosity and the direct forcing (passes, scaling). Its hydrodynamic
 radius is calibrated in one dilute array (box side 4a, solids fraction 0.065; solver/calibration.py),
 so the drag there is right by construction. Inside the bed the spheres are far closer (phi =
 0.52-0.58, paper Sec. IV A: about 0.52), and what decides the flow through and over it is the
@@ -31,18 +31,20 @@ def load_measure(path: Path = LADDER) -> dict:
 
 
 def array_drag_errors(a, nu=0.1, iterations=3, kernel="roma3", dtype="float64", spacing=0.7,
-                      boxes=(4.0, 3.0, 7 / 3), re_p=0.01, relax_times=16.0) -> list[dict]:
+                      boxes=(4.0, 3.0, 7 / 3), re_p=0.01, relax_times=16.0, scaling="none",
+                      fraction=0.9) -> list[dict]:
     """Relative drag error of a calibrated sphere (hydrodynamic radius a) in simple cubic arrays
     of period round(box * a), one row per box (module docstring)."""
-    a_g = a_g_for(a, nu, kernel, dtype, iterations=iterations, spacing=spacing)
+    a_g = a_g_for(a, nu, kernel, dtype, iterations=iterations, spacing=spacing, scaling=scaling, fraction=fraction)
     rows = []
     for box in boxes:
         L = int(round(box * a))
         m = measure_quasi_steady(a_g, L, a, nu, kernel, dtype, iterations, spacing, re_p=re_p,
-                                 relax_times=relax_times)
+                                 relax_times=relax_times, scaling=scaling, fraction=fraction)
         K = analytic.sangani_acrivos_K
         err = m["a"] * float(K(2 * m["a"] / L)) / (a * float(K(2 * a / L))) - 1.0
         rows.append({"a": float(a), "nu": float(nu), "iterations": int(iterations), "dtype": dtype, "L": L,
+                     "scaling": scaling, "fraction": float(fraction),
                      "phi": 4 * math.pi / 3 * (a / L) ** 3, "drag_error": err,
                      "residual_over_U": m["residual_over_U"], "steps": m["steps"]})
     return rows
@@ -54,16 +56,19 @@ def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = Tr
     measure = load_measure() if measure is None else measure
     rungs: dict[tuple, list[str]] = {}
     for name, p in profiles.items():
-        key = (float(p["a"]), float(p["nu"]), int(p.get("iterations", 3)), p.get("dtype", "float64"))
+        key = (float(p["a"]), float(p["nu"]), int(p.get("iterations", 3)), p.get("dtype", "float64"),
+               p.get("scaling", "none"), float(p.get("fraction", 0.9)))
         rungs.setdefault(key, []).append(name)
     if variants:
         nu0 = next(iter(profiles.values()))["nu"] if profiles else 0.1
         for v in measure["variants"]:
-            rungs.setdefault((float(v["a"]), float(nu0), int(v["iterations"]), "float64"), [])
+            rungs.setdefault((float(v["a"]), float(nu0), int(v["iterations"]), "float64", v.get("scaling", "none"),
+                              float(v.get("fraction", 0.9))), [])
     rows = []
-    for (a, nu, it, dtype), names in rungs.items():
+    for (a, nu, it, dtype, scaling, fraction), names in rungs.items():
         for r in array_drag_errors(a, nu, it, dtype=dtype, boxes=measure["array_box_over_a"],
-                                   re_p=measure["re_p"], relax_times=measure["relax_times"]):
+                                   re_p=measure["re_p"], relax_times=measure["relax_times"], scaling=scaling,
+                                   fraction=fraction):
             rows.append({"rung": ", ".join(names) if names else "variant", **r})
     return rows
 
@@ -79,7 +84,9 @@ def _text_table(columns, rows) -> list[str]:
 def format_rows(rows: list[dict]) -> str:
     return "\n".join(_text_table([
         ("rung", 14, lambda r: r["rung"]), ("a", 4, lambda r: f"{r['a']:.0f}"),
-        ("iter", 4, lambda r: f"{r['iterations']}"), ("L", 4, lambda r: f"{r['L']}"),
+        ("iter", 4, lambda r: f"{r['iterations']}"),
+        ("scaling", 12, lambda r: "none" if r["scaling"] == "none" else f"{r['scaling']} {r['fraction']:g}"),
+        ("L", 4, lambda r: f"{r['L']}"),
         ("phi", 6, lambda r: f"{r['phi']:.3f}"), ("drag error", 11, lambda r: f"{100 * r['drag_error']:+.2f}%"),
         ("residual/U", 11, lambda r: f"{100 * r['residual_over_U']:.1f}%")], rows))
 

@@ -238,7 +238,7 @@ def scene_problems(scene: dict) -> list[str]:
     ibm = p["ibm"]
     try:
         a_g_for(a, scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"], iterations=ibm["iterations"],
-                spacing=ibm["spacing"])
+                spacing=ibm["spacing"], scaling=ibm["scaling"], fraction=ibm["fraction"])
     except SceneError as exc:
         problems.extend(f"'particles.radius': {m}" for m in exc.problems)
     return problems

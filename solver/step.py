@@ -39,8 +39,10 @@ class Step:
             self.spheres = spheres_from_scene(scene)
             ibm = p["ibm"]
             a_g = a_g_for(p["radius"], scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"],
-                          iterations=ibm["iterations"], spacing=ibm["spacing"])
-            self.ibm = SphereBoundary(a_g, ibm["spacing"], ibm["kernel"], ibm["iterations"])
+                          iterations=ibm["iterations"], spacing=ibm["spacing"], scaling=ibm["scaling"],
+                          fraction=ibm["fraction"])
+            self.ibm = SphereBoundary(a_g, ibm["spacing"], ibm["kernel"], ibm["iterations"], ibm["scaling"],
+                                      ibm["fraction"])
             if self.spheres.free.any():
                 self.spheres.set_virtual_inertia(*self.ibm.constraint_inertia())
             self.F = np.zeros_like(self.spheres.x)

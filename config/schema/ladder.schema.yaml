@@ -21,3 +21,5 @@ properties:
       properties:
         a: {type: number, minimum: 2, maximum: 16}
         iterations: {type: integer, minimum: 1}
+        scaling: {enum: [none, row_sum], default: none}
+        fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9}

@@ -25,4 +25,6 @@ properties:
         checkpoints: {type: integer, minimum: 0, default: 0, description: checkpoints over the run}
         dtype: {enum: [float64, float32], default: float64}
         iterations: {type: integer, minimum: 1, default: 3, description: direct-forcing iterations}
+        scaling: {enum: [none, row_sum], default: none, description: "direct-forcing scaling (scene key particles.ibm.scaling)"}
+        fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9, description: fraction of the row-sum scaling}
         mach_max: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.3}

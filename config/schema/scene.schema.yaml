@@ -168,6 +168,20 @@ properties:
             maximum: 20
             default: 3
             description: direct-forcing iterations per step (the calibration table is made with 3)
+          scaling:
+            enum: [none, row_sum]
+            default: none
+            description: >
+              none: each correction is 2 rho (U_s - U); row_sum: it is scaled per point by
+              fraction / (M 1)_L, the row sum of the spread-then-interpolate operator (solver/ibm.py)
+          fraction:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.9
+            description: >
+              the fraction of the row-sum-scaled correction applied per pass (row_sum scaling only;
+              at 1 the smooth error mode is marginally damped across time steps)
       bed:
         type: object
         additionalProperties: false

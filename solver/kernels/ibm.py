@@ -119,10 +119,12 @@ def bucket_by_plane(i0, m, nz, z_periodic, order, starts):
 
 
 @njit(cache=True, parallel=True)
-def clear_marked(mask, field, nt):
-    """field = 0 and mask = 0 wherever mask is set (the previous step's supports); nt is the
+def clear_marked(mask, field, aux, nt):
+    """field = 0, aux = 0 and mask = 0 wherever mask is set (the previous step's supports); aux
+    holds the scalar fields spread beside the force (none, or the row-sum weights); nt is the
     thread count (the caller's numba.get_num_threads(): calling it here defeats the cache)."""
     nz, ny, nx = mask.shape
+    na = aux.shape[0]
     per = (nz + nt - 1) // nt
     for slot in prange(per * nt):
         k = _dealt(slot, per, nt)
@@ -135,6 +137,8 @@ def clear_marked(mask, field, nt):
                     field[0, k, j, i] = 0.0
                     field[1, k, j, i] = 0.0
                     field[2, k, j, i] = 0.0
+                    for q in range(na):
+                        aux[q, k, j, i] = 0.0
 
 
 @njit(cache=True, parallel=True)
@@ -214,9 +218,12 @@ def _wrapped(first, m, n, out):
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def interpolate(u, i0, wts, z_periodic, out):
-    """out[L] = sum over the support of u(x) delta(x - X_L)."""
+def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
+    """out[L] = sum over the support of u(x) delta(x - X_L), and the same for the scalar fields
+    aux (na, nz, ny, nx) into out_aux (N, na), na = 0 or 1: the row sums of the row-sum scaling
+    ride along with the interpolation of u* (one pass over the supports instead of two)."""
     nz, ny, nx = u.shape[1], u.shape[2], u.shape[3]
+    na = aux.shape[0]
     m = wts.shape[2]
     n = i0.shape[0]
     for blk in prange((n + BLOCK - 1) // BLOCK):
@@ -228,6 +235,7 @@ def interpolate(u, i0, wts, z_periodic, out):
             s0 = 0.0
             s1 = 0.0
             s2 = 0.0
+            sa = 0.0
             for a in range(m):
                 k = _plane(i0[L, 2] + a, nz, z_periodic)
                 if k < 0:
@@ -241,9 +249,13 @@ def interpolate(u, i0, wts, z_periodic, out):
                         s0 += d * u[0, k, j, i]
                         s1 += d * u[1, k, j, i]
                         s2 += d * u[2, k, j, i]
+                        if na > 0:
+                            sa += d * aux[0, k, j, i]
             out[L, 0] = s0
             out[L, 1] = s1
             out[L, 2] = s2
+            if na > 0:
+                out_aux[L, 0] = sa
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
@@ -290,14 +302,52 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
 
 
 @njit(cache=True, parallel=True)
-def correction(Us, Ustar, Uf, half_inv_rho, two_rho, FL, dF):
-    """One direct-forcing correction: U = u* + f/(2 rho) interpolated, dF = 2 rho (Us - U),
-    FL += dF."""
+def correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
+    """One direct-forcing correction: U = u* + f/(2 rho) interpolated, dF = 2 rho s_L (Us - U),
+    FL += dF; s_L is the point's scale (1 for plain forcing, 1 / row sum when scaled)."""
     for L in prange(Us.shape[0]):
+        c = two_rho * scale[L]
         for d in range(3):
             e = Us[L, d] - (Ustar[L, d] + half_inv_rho * Uf[L, d])
-            dF[L, d] = two_rho * e
-            FL[L, d] += two_rho * e
+            dF[L, d] = c * e
+            FL[L, d] += c * e
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def spread_weight(dV, i0, wts, z_periodic, order, starts, field, nt):
+    """field(x) += sum_L dV delta(x - X_L) for a scalar field (nz, ny, nx): the density of the
+    points' volumes, whose interpolation is the row sum of the spread-interpolate operator.
+    Chunked over z-planes as spread is, so it is race-free and reproducible."""
+    nz, ny, nx = field.shape
+    m = wts.shape[2]
+    nchunks = (nz + CHUNK_PLANES - 1) // CHUNK_PLANES
+    per = (nchunks + nt - 1) // nt
+    for slot in prange(per * nt):
+        ch = _dealt(slot, per, nt)
+        if ch >= nchunks:
+            continue
+        ii = np.empty(4, dtype=np.int64)
+        jj = np.empty(4, dtype=np.int64)
+        z0 = ch * CHUNK_PLANES
+        z1 = min(nz, z0 + CHUNK_PLANES)
+        lo = z0 - m + 1
+        if z_periodic and z1 - lo > nz:
+            lo = z1 - nz
+        for kk in range(lo, z1):
+            bk = kk % nz if z_periodic else kk + m - 1
+            for p in range(starts[bk], starts[bk + 1]):
+                L = order[p]
+                _wrapped(i0[L, 0], m, nx, ii)
+                _wrapped(i0[L, 1], m, ny, jj)
+                for a in range(m):
+                    k = _plane(i0[L, 2] + a, nz, z_periodic)
+                    if k < z0 or k >= z1:
+                        continue
+                    for b in range(m):
+                        j = jj[b]
+                        wzy = dV * wts[L, 2, a] * wts[L, 1, b]
+                        for c in range(m):
+                            field[k, j, ii[c]] += wzy * wts[L, 0, c]
 
 
 @njit(cache=True, parallel=True)

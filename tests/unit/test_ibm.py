@@ -32,10 +32,10 @@ def test_surface_points_are_near_uniform_at_0p7():
     assert dV * len(nrm) == pytest.approx(4 * math.pi * 36)
 
 
-def _moving_sphere(iterations):
+def _moving_sphere(iterations, scaling="none"):
     L = 20
     fl = Fluid((L, L, L), 0.1, z_periodic=True, force_field=True)
-    ib = SphereBoundary(4.0, iterations=iterations)
+    ib = SphereBoundary(4.0, iterations=iterations, scaling=scaling)
     x = np.array([[10.2, 9.7, 10.4]])
     v = np.array([[0.01, -0.004, 0.002]])
     w = np.array([[0.0, 0.0015, -0.001]])
@@ -47,11 +47,13 @@ def _momentum(fl):
     return (rho * u).sum(axis=(1, 2, 3)) - 0.5 * fl.field.sum(axis=(1, 2, 3))
 
 
-def test_momentum_bookkeeping():
+@pytest.mark.parametrize("iterations, scaling", [(3, "none"), (1, "row_sum")])
+def test_momentum_bookkeeping(iterations, scaling):
     """What the sphere gains is what the fluid loses: over a stream-collide with the spread
     force, the fluid momentum changes by exactly sum(field) (Guo forcing; periodic box), and the
-    force on the sphere is -sum(field). Round-off: 1e-15 relative to the force."""
-    fl, ib, x, v, w = _moving_sphere(3)
+    force on the sphere is -sum(field), whatever the corrections were scaled by. Round-off: 1e-15
+    relative to the force."""
+    fl, ib, x, v, w = _moving_sphere(iterations, scaling)
     for _ in range(5):
         F, T, _ = ib.force(fl, x, v, w)
         fl.step()
@@ -63,11 +65,14 @@ def test_momentum_bookkeeping():
     assert np.allclose(p1 - p0, -F[0], rtol=1e-9, atol=1e-15 * np.abs(F).max() * 1e3)
 
 
-def test_no_slip_residual_below_one_percent():
+@pytest.mark.parametrize("iterations, scaling", [(5, "none"), (2, "row_sum")])
+def test_no_slip_residual_below_one_percent(iterations, scaling):
     """After the forcing iterations the interpolated velocity at the surface points differs
     from the surface velocity (translation + rotation) by < 1% of the sphere's velocity scale
-    |u_p| + a |w_p| (measured: 0.2-0.4% with 5 iterations after the start-up)."""
-    fl, ib, x, v, w = _moving_sphere(5)
+    |u_p| + a |w_p|, for a sphere moving through the lattice at 0.01 (measured after 50 steps:
+    0.65% with 5 plain passes, 0.60% with 2 row-sum-scaled passes; 3 plain passes and 1 scaled
+    pass, the paper profile's, give 0.98% and 0.96%, 1 plain pass 3.4%)."""
+    fl, ib, x, v, w = _moving_sphere(iterations, scaling)
     scale = np.linalg.norm(v) + 4.0 * np.linalg.norm(w)
     for _ in range(50):
         _, _, res = ib.force(fl, x, v, w)
@@ -143,3 +148,44 @@ def test_spreading_is_bit_identical_whatever_the_threads():
                     d = wts[L, 2, a] * wts[L, 1, b] * wts[L, 0, c] * 0.7
                     ref[:, i0[L, 2] + a, (i0[L, 1] + b) % ny, (i0[L, 0] + c) % nx] += d * F[L]
     assert np.allclose(fields[0], ref, rtol=0, atol=1e-13)
+
+
+def _pair_in_flow(scaling, uniform_scale=None, steps=600):
+    """Two fixed spheres (a_g = 4) 0.1 apart across y in a periodic box driven along x;
+    returns the boundary and the no-slip residual over the box-mean velocity every 100 steps."""
+    L = 24
+    fl = Fluid((L, L, L), 0.1, z_periodic=True, force_field=True, body_force=(2e-6, 0.0, 0.0))
+    ib = SphereBoundary(4.0, iterations=1, scaling=scaling)
+    x = np.array([[12.0, 7.85, 12.3], [12.0, 7.85 + 8.1, 12.3]])
+    zero = np.zeros_like(x)
+    out = []
+    for s in range(steps):
+        _, _, r = ib.force(fl, x, zero, zero)
+        if uniform_scale is not None:
+            ib.scale[:] = uniform_scale  # plain forcing keeps the scale it is given
+        fl.step()
+        if s % 100 == 99:
+            out.append(r / fl.macroscopic()[1][0].mean())
+    return ib, np.array(out)
+
+
+def test_row_sum_scaling_accounts_for_a_neighbour_and_stays_stable_at_contact():
+    """The row-sum scaling divides each point's correction by (M 1)_L, the sum over all points
+    of what spreading then interpolating couples to it (module docstring of solver/ibm.py). Two
+    spheres 0.1 apart share support nodes at their contact, so the row sums there are larger
+    and the scale smaller than on the far sides (an isolated sphere's points: ~1.8, their row
+    sums ~0.55). A uniform scale of that size over-corrects the shared nodes, and across steps
+    the error there grows without bound (measured: residual/U 3 after 100 steps, 1e3-1e5 after);
+    the row-sum scale converges, and to a residual 4x smaller than plain forcing's (measured
+    residual/U after 600 steps: 1.2% against 4.7%)."""
+    ib, scaled = _pair_in_flow("row_sum")
+    n = len(ib.normals)
+    s0, ny = ib.scale[:n], ib.normals[:, 1]
+    facing, away = s0[ny > 0.95], s0[ny < -0.95]
+    assert facing.mean() < 0.8 * away.mean()
+    assert 1.6 < away.mean() < 2.0
+    _, plain = _pair_in_flow("none")
+    _, uniform = _pair_in_flow("none", uniform_scale=away.mean(), steps=200)
+    assert np.all(np.abs(scaled) < 0.02) and abs(scaled[-1] - scaled[-2]) < 0.02 * scaled[-1]
+    assert scaled[-1] < 0.5 * plain[-1]
+    assert not np.all(np.abs(uniform) < 1.0)

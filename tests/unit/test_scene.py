@@ -101,8 +101,11 @@ def test_light_free_spheres_and_missing_calibration_are_refused():
     assert "'particles.density_ratio' = 1.1" in msg and "limits.density_ratio_min = 1.2" in msg
     msg = refused("fluid.nu=0.05", base="sphere_shear")
     assert "'particles.radius'" in msg and "python -m solver calibrate --a 4.0 --nu 0.05" in msg
-    msg = refused("particles.ibm.iterations=2", base="sphere_shear")
-    assert "--iterations 2" in msg
+    msg = refused("particles.ibm.iterations=4", base="sphere_shear")
+    assert "--iterations 4" in msg
+    msg = refused("particles.ibm.iterations=2", "particles.ibm.scaling=row_sum", base="sphere_shear")
+    assert "--iterations 2 --spacing 0.7 --scaling row_sum --fraction 0.9" in msg
+    assert "'particles.ibm.fraction'" in refused("particles.ibm.fraction=1.5", base="sphere_shear")
     assert "unknown key 'particles.spheres.0.mass'" in refused("particles.spheres.0.mass=1", base="sphere_shear")
     assert "not an index" in refused("particles.spheres.3.kind=fixed", base="sphere_shear")
 

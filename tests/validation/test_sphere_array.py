@@ -13,9 +13,17 @@ from solver.calibration import a_g_for, measure_quasi_steady
 from solver.ladder import array_drag_errors
 
 
-def _drag_ratio(L):
+def _paper_forcing():
+    from solver.cases import load_profiles
+
+    p = load_profiles()["paper"]
+    return {"iterations": p["iterations"], "scaling": p.get("scaling", "none"), "fraction": p.get("fraction", 0.9)}
+
+
+def _drag_ratio(L, forcing=None):
     a = 6.0
-    m = measure_quasi_steady(a_g_for(a, 0.1), L, a)
+    forcing = forcing or {}
+    m = measure_quasi_steady(a_g_for(a, 0.1, **forcing), L, a, **forcing)
     K = lambda r: float(analytic.sangani_acrivos_K(2 * r / L))  # noqa: E731
     return m["a"] * K(m["a"]) / (a * K(a))
 
@@ -25,18 +33,26 @@ def test_calibrated_drag_in_small_boxes(L):
     assert abs(_drag_ratio(L) - 1) < 0.02
 
 
+def test_calibrated_drag_with_the_paper_profiles_forcing():
+    """The same at L = 32 with the paper profile's forcing (one row-sum-scaled pass, its own
+    calibration entry): the calibration made at L = 24 carries over to another box."""
+    assert abs(_drag_ratio(32, _paper_forcing()) - 1) < 0.02
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("L", [48, 64, 96])
 def test_calibrated_drag_matches_sangani_acrivos_within_2_percent(L):
     assert abs(_drag_ratio(L) - 1) < 0.02
 
 
-def test_dense_array_drag_at_the_paper_rung():
-    """The ladder's error measure (solver/ladder.py) at the paper's numerics (a = 6, 3 forcing
-    iterations): in an array of period 7a/3 (phi = 0.33, bed-like) the drag matches Sangani &
-    Acrivos within the same 2% as the dilute arrays (measured -0.14%; the measure reproduces the
-    calibration box within 0.3%)."""
-    (row,) = array_drag_errors(6.0, 0.1, 3, boxes=[7 / 3])
+@pytest.mark.parametrize("forcing", [None, {"iterations": 3}], ids=["paper-profile", "3-plain-passes"])
+def test_dense_array_drag_at_the_paper_rung(forcing):
+    """The ladder's error measure (solver/ladder.py) at the paper's resolution (a = 6) with the
+    paper profile's forcing (one row-sum-scaled pass) and with three plain passes: in an array of
+    period 7a/3 (phi = 0.33, bed-like) the drag matches Sangani & Acrivos within the same 2% as the
+    dilute arrays (measured -0.02% and -0.14%; the measure reproduces the calibration box within
+    0.3%)."""
+    (row,) = array_drag_errors(6.0, 0.1, boxes=[7 / 3], **(forcing or _paper_forcing()))
     assert row["L"] == 14
     assert abs(row["drag_error"]) < 0.02
 
@@ -44,7 +60,7 @@ def test_dense_array_drag_at_the_paper_rung():
 def test_dense_array_drag_error_of_the_coarse_rungs():
     """At a = 3 (smoke, quick) the calibration still holds in its own box (|error| < 0.5%: the
     measure's 0.3% plus margin), but at phi = 0.33 too few nodes lie between neighbouring surfaces
-    and a single forcing pass leaks: the drag is low by 11.4% with 1 iteration, 4.4% with 2, 1.8%
+    and a single plain forcing pass leaks: the drag is low by 11.4% with 1 iteration, 4.4% with 2, 1.8%
     with 3 (measured). The test bounds what the book states for the coarse rungs (at most 15% low
     with 1 iteration, within 3% with 3) and that iterating reduces it, as it must: each pass removes
     part of the slip velocity the next stream-collide would leave."""
@@ -54,3 +70,7 @@ def test_dense_array_drag_error_of_the_coarse_rungs():
     assert -0.15 < one[1]["drag_error"] < 0
     assert abs(three[0]["drag_error"]) < 0.03
     assert abs(three[0]["drag_error"]) < 0.5 * abs(one[1]["drag_error"])
+    # one row-sum-scaled pass removes most of the leak: the correction of each point is sized
+    # for the coupling of its support (measured -2.25%)
+    (scaled,) = array_drag_errors(3.0, 0.1, 1, boxes=[7 / 3], scaling="row_sum")
+    assert abs(scaled["drag_error"]) < 0.03
