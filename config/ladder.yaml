@@ -15,4 +15,4 @@ variants:
   - {a: 6.0, iterations: 1}
   - {a: 6.0, iterations: 2}
   - {a: 6.0, iterations: 3}                          # the paper rung before the row-sum scaling
-  - {a: 3.0, iterations: 1, scaling: row_sum, fraction: 0.9}   # a candidate for quick
+  - {a: 3.0, iterations: 1}                          # smoke and quick before the row-sum scaling

@@ -15,7 +15,9 @@ profiles:
     snapshots: 2
     checkpoints: 4         # checkpoints over the run
     dtype: float64
-    iterations: 1          # one forcing pass (its own calibration entry): 2x cheaper IBM
+    iterations: 1          # one row-sum-scaled forcing pass (its own calibration entry), as quick
+    scaling: row_sum
+    fraction: 0.9
     mach_max: 0.35
   quick:
     description: >
@@ -33,7 +35,11 @@ profiles:
     snapshots: 4
     checkpoints: 12
     dtype: float64
+    # one row-sum-scaled forcing pass: dense-array drag 2% low at phi 0.33 (one plain pass: 11%)
+    # for ~15% more per step (python -m solver ladder; book, coupled-step chapter)
     iterations: 1
+    scaling: row_sum
+    fraction: 0.9
     mach_max: 0.35
   paper:
     description: the paper's settings (a = 6, nu = 0.1, 20a x 10a x 20a, to 300/gamma0, averages from 100/gamma0)
