@@ -50,7 +50,7 @@ def test_dense_array_drag_at_the_paper_rung(forcing):
     """The ladder's error measure (solver/ladder.py) at the paper's resolution (a = 6) with the
     paper profile's forcing (one row-sum-scaled pass) and with three plain passes: in an array of
     period 7a/3 (phi = 0.33, bed-like) the drag matches Sangani & Acrivos within the same 2% as the
-    dilute arrays (measured -0.02% and -0.14%; the measure reproduces the calibration box within
+    dilute arrays (measured -0.06% and -0.14%; the measure reproduces the calibration box within
     0.3%)."""
     (row,) = array_drag_errors(6.0, 0.1, boxes=[7 / 3], **(forcing or _paper_forcing()))
     assert row["L"] == 14
