@@ -42,6 +42,34 @@ entries:
 - kernel: roma3
   dtype: float64
   nu: 0.1
+  a_g: 3.5069045364032516
+  a: 3.999982769009981
+  L: 16
+  iterations: 1
+  spacing: 0.7
+  scaling: row_sum
+  fraction: 0.9
+  steps: 1561
+  residual_over_U: 0.01623807511096178
+  command: python -m solver calibrate --a 4.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
+  a_g: 4.537667338114744
+  a: 5.000947897906979
+  L: 20
+  iterations: 1
+  spacing: 0.7
+  scaling: row_sum
+  fraction: 0.9
+  steps: 2259
+  residual_over_U: 0.011400850923702839
+  command: python -m solver calibrate --a 5.0 --nu 0.1 --kernel roma3 --dtype float64
+    --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
+- kernel: roma3
+  dtype: float64
+  nu: 0.1
   a_g: 5.556343398111382
   a: 6.000335059424126
   L: 24

@@ -8,14 +8,19 @@ import pytest
 from solver import analytic
 from tests.conftest import run_shipped
 
+# the shipped scenes' forcing (three plain passes) and the profiles' (one row-sum-scaled pass)
+FORCINGS = pytest.mark.parametrize("forcing", [(), ("particles.ibm.iterations=1", "particles.ibm.scaling=row_sum")],
+                                   ids=["3-plain", "1-row-sum"])
 
-def test_free_sphere_rotates_at_half_the_shear_rate():
+
+@FORCINGS
+def test_free_sphere_rotates_at_half_the_shear_rate(forcing):
     """A torque-free sphere in simple shear rotates at gamma / 2 (validation.md, Stokes flow).
     Scene sphere_shear: a = 4 midway between walls H = 10a apart moving at -+U; the tolerance 2%
     is the issue's; the expected deficit from the walls and the periodic images 10a away is well
     under 1% (measured: omega_y = 0.9965 gamma / 2 after 1500 steps = 9.4 a^2/nu), and by
     symmetry the sphere stays put (measured drift 1e-7 of U per step)."""
-    ds = run_shipped("sphere_shear")
+    ds = run_shipped("sphere_shear", *forcing)
     gamma = 0.02 / 40
     wy = ds.angular_velocity.sel(component="y").values[:, 0]
     assert abs(wy[-1] / (gamma / 2) - 1) < 0.02, wy[-1] / (gamma / 2)
@@ -25,7 +30,8 @@ def test_free_sphere_rotates_at_half_the_shear_rate():
     assert np.abs(ds.angular_velocity.sel(component=["x", "z"]).values[-1]).max() < 1e-3 * gamma
 
 
-def test_settling_sphere_reaches_the_array_drag_balance():
+@FORCINGS
+def test_settling_sphere_reaches_the_array_drag_balance(forcing):
     """A free sphere settling in a periodic box is a simple cubic array of settling spheres: at
     steady state its velocity relative to the box-mean fluid velocity, U, satisfies
     6 pi rho nu a U K(2a/L) = (rho_p - rho) V g with the Sangani-Acrivos K at the calibrated
@@ -33,7 +39,7 @@ def test_settling_sphere_reaches_the_array_drag_balance():
     Tolerance 3% (the issue's): the calibration itself holds to 0.3% between boxes 4a and 8a,
     the sphere moves ~6 lattice spacings so the lattice-position dependence of the drag averages
     out, and the Oseen correction at Re_p 0.09 is below 1% (measured: 0.2% high)."""
-    ds = run_shipped("sphere_settling")
+    ds = run_shipped("sphere_settling", *forcing)
     a, L, nu, ratio, g = 4.0, 24, 0.1, 4.0, 4.0e-5
     weight = (ratio - 1) * 4 / 3 * math.pi * a**3 * g
     U_pred = weight / (6 * math.pi * nu * a * float(analytic.sangani_acrivos_K(2 * a / L)))
