@@ -18,8 +18,8 @@ def test_free_sphere_rotates_at_half_the_shear_rate(forcing):
     """A torque-free sphere in simple shear rotates at gamma / 2 (validation.md, Stokes flow).
     Scene sphere_shear: a = 4 midway between walls H = 10a apart moving at -+U; the tolerance 2%
     is the issue's; the expected deficit from the walls and the periodic images 10a away is well
-    under 1% (measured: omega_y = 0.9965 gamma / 2 after 1500 steps = 9.4 a^2/nu, with either forcing), and by
-    symmetry the sphere stays put (measured drift 1e-7 of U per step)."""
+    under 1% (measured: omega_y = 0.9965 gamma / 2 after 1500 steps = 9.4 a^2/nu, with either
+    forcing), and by symmetry the sphere stays put (measured drift 1e-7 of U per step)."""
     ds = run_shipped("sphere_shear", *forcing)
     gamma = 0.02 / 40
     wy = ds.angular_velocity.sel(component="y").values[:, 0]
@@ -38,7 +38,8 @@ def test_settling_sphere_reaches_the_array_drag_balance(forcing):
     radius (scene sphere_settling: a = 4, L = 6a, density ratio 4, Re_p = U a / nu = 0.09).
     Tolerance 3% (the issue's): the calibration itself holds to 0.3% between boxes 4a and 8a,
     the sphere moves ~6 lattice spacings so the lattice-position dependence of the drag averages
-    out, and the Oseen correction at Re_p 0.09 is below 1% (measured: 0.2% high with three plain passes, 0.25% with one row-sum-scaled pass)."""
+    out, and the Oseen correction at Re_p 0.09 is below 1% (measured: 0.2% high with three plain
+    passes, 0.25% with one row-sum-scaled pass)."""
     ds = run_shipped("sphere_settling", *forcing)
     a, L, nu, ratio, g = 4.0, 24, 0.1, 4.0, 4.0e-5
     weight = (ratio - 1) * 4 / 3 * math.pi * a**3 * g
