@@ -155,7 +155,7 @@ class SphereBoundary:
             scale = np.ones(N)
             if self.scaling == "row_sum":
                 aux, rows = np.zeros((1, n, n, n)), np.empty((N, 1))
-                K.spread_weight(self.dV, i0, wts, True, order, starts, aux[0], numba.get_num_threads())
+                K.spread(FL, self.dV, i0, wts, True, order, starts, aux, numba.get_num_threads())
                 K.interpolate(field, aux, i0, wts, True, np.empty((N, 3)), rows)
                 self._row_scale(rows, scale)
             self._iterate(Us, np.zeros((N, 3)), np.empty((N, 3)), FL, np.empty((N, 3)), i0, wts, True, order,
@@ -206,8 +206,8 @@ class SphereBoundary:
         K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar, numba.get_num_threads())
         if self.scaling == "row_sum":
             # the point volumes spread and interpolated back: the row sums of the forcing
-            K.spread_weight(self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux[0],
-                            numba.get_num_threads())
+            K.spread(self.FL, self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux,
+                     numba.get_num_threads())
         K.interpolate(self.ustar, self.aux, self.i0, self.wts, zp, self.Ustar, self.rows)
         if self.scaling == "row_sum":
             self._row_scale(self.rows, self.scale)

@@ -15,7 +15,7 @@ unstable as rho_p / rho -> 1, hence limits.density_ratio_min (1.2 after Uhlmann 
 The forcing drives the fluid around the surface to the sphere's velocity within one step, so a
 change du_p of the sphere's velocity comes back in the next step's force as a reaction -m_s du_p
 (m_s, I_s: SphereBoundary.constraint_inertia, about 2-3 rho V and 3-5 rho I at a = 4-6 with
-three forcing iterations). Explicitly that feeds back with a factor of about -m_s / m_e per
+three plain forcing passes or one row-sum-scaled pass). Explicitly that feeds back with a factor of about -m_s / m_e per
 step, and the spin of a sphere at the paper's density ratio 4 (a = 4) oscillates with growing
 amplitude (x1.2 per step; tests/validation/test_sphere_motion.py).
 We use the virtual-mass scheme of Schwarz, Kempe & Froehlich (2015, J. Comput. Phys. 281,

@@ -261,7 +261,10 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
 @njit(cache=True, parallel=True, boundscheck=False)
 def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
     """field(x) += sum_L F_L dV delta(x - X_L), in parallel over chunks of CHUNK_PLANES planes
-    (see the module docstring for why this is race-free and reproducible)."""
+    (see the module docstring for why this is race-free and reproducible). A field of one
+    component receives the point volumes instead, sum_L dV delta(x - X_L) (F is not read): the
+    density whose interpolation is the row sum of the spread-interpolate operator."""
+    nc = field.shape[0]
     nz, ny, nx = field.shape[1], field.shape[2], field.shape[3]
     m = wts.shape[2]
     nchunks = (nz + CHUNK_PLANES - 1) // CHUNK_PLANES
@@ -281,9 +284,13 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
             bk = kk % nz if z_periodic else kk + m - 1
             for p in range(starts[bk], starts[bk + 1]):
                 L = order[p]
-                f0 = F[L, 0] * dV
-                f1 = F[L, 1] * dV
-                f2 = F[L, 2] * dV
+                if nc == 3:
+                    f0 = F[L, 0] * dV
+                    f1 = F[L, 1] * dV
+                    f2 = F[L, 2] * dV
+                else:
+                    f0 = dV
+                    f1 = f2 = 0.0
                 _wrapped(i0[L, 0], m, nx, ii)
                 _wrapped(i0[L, 1], m, ny, jj)
                 for a in range(m):
@@ -297,8 +304,9 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
                             i = ii[c]
                             d = wzy * wts[L, 0, c]
                             field[0, k, j, i] += d * f0
-                            field[1, k, j, i] += d * f1
-                            field[2, k, j, i] += d * f2
+                            if nc == 3:
+                                field[1, k, j, i] += d * f1
+                                field[2, k, j, i] += d * f2
 
 
 @njit(cache=True, parallel=True)
@@ -311,43 +319,6 @@ def correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
             e = Us[L, d] - (Ustar[L, d] + half_inv_rho * Uf[L, d])
             dF[L, d] = c * e
             FL[L, d] += c * e
-
-
-@njit(cache=True, parallel=True, boundscheck=False)
-def spread_weight(dV, i0, wts, z_periodic, order, starts, field, nt):
-    """field(x) += sum_L dV delta(x - X_L) for a scalar field (nz, ny, nx): the density of the
-    points' volumes, whose interpolation is the row sum of the spread-interpolate operator.
-    Chunked over z-planes as spread is, so it is race-free and reproducible."""
-    nz, ny, nx = field.shape
-    m = wts.shape[2]
-    nchunks = (nz + CHUNK_PLANES - 1) // CHUNK_PLANES
-    per = (nchunks + nt - 1) // nt
-    for slot in prange(per * nt):
-        ch = _dealt(slot, per, nt)
-        if ch >= nchunks:
-            continue
-        ii = np.empty(4, dtype=np.int64)
-        jj = np.empty(4, dtype=np.int64)
-        z0 = ch * CHUNK_PLANES
-        z1 = min(nz, z0 + CHUNK_PLANES)
-        lo = z0 - m + 1
-        if z_periodic and z1 - lo > nz:
-            lo = z1 - nz
-        for kk in range(lo, z1):
-            bk = kk % nz if z_periodic else kk + m - 1
-            for p in range(starts[bk], starts[bk + 1]):
-                L = order[p]
-                _wrapped(i0[L, 0], m, nx, ii)
-                _wrapped(i0[L, 1], m, ny, jj)
-                for a in range(m):
-                    k = _plane(i0[L, 2] + a, nz, z_periodic)
-                    if k < z0 or k >= z1:
-                        continue
-                    for b in range(m):
-                        j = jj[b]
-                        wzy = dV * wts[L, 2, a] * wts[L, 1, b]
-                        for c in range(m):
-                            field[k, j, ii[c]] += wzy * wts[L, 0, c]
 
 
 @njit(cache=True, parallel=True)
