@@ -186,10 +186,9 @@ def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
     a = 6.0
     x = np.column_stack([ds.x, ds.y, ds.z]) * a
     fl = Fluid(PAPER_GRID, nu=0.1, wall_velocity_top=(0.01, 0.0), force_field=True)
-    from .cases import load_profiles
+    from .cases import load_profiles, profile_forcing
 
-    p = load_profiles()["paper"]
-    forcing = {"iterations": p["iterations"], "scaling": p.get("scaling", "none"), "fraction": p.get("fraction", 0.9)}
+    forcing = profile_forcing(load_profiles()["paper"])
     ib = SphereBoundary(a_g_for(a, 0.1, **forcing), **forcing)
     v = np.zeros_like(x)
     w = np.zeros_like(x)

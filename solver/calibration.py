@@ -175,6 +175,16 @@ def a_g_for(a, nu, kernel="roma3", dtype="float64", iterations=3, spacing=0.7, p
     return float(np.interp(a, ha, ag))
 
 
+def a_g_for_scene(scene: dict) -> float:
+    """a_g for a scene's spheres: its radius, fluid viscosity and dtype, and the forcing of its
+    particles.ibm section (what the step builds its boundary with)."""
+    p = scene["particles"]
+    ibm = p["ibm"]
+    return a_g_for(p["radius"], scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"],
+                   iterations=ibm["iterations"], spacing=ibm["spacing"], scaling=ibm["scaling"],
+                   fraction=ibm["fraction"])
+
+
 def calibrate(a, nu=0.1, kernel="roma3", dtype="float64", box_over_a=4.0, tol=CAL_TOL, log=print,
               iterations=3, spacing=0.7, scaling="none", fraction=0.9):
     """Find a_g whose hydrodynamic radius is a (secant iterations on a - a_g), in a box of side

@@ -62,6 +62,13 @@ def load_profiles(path: Path = PROFILES) -> dict:
     return _validated(Path(path), "profiles.schema.yaml")["profiles"]
 
 
+def profile_forcing(p: dict) -> dict:
+    """The direct forcing a profile (or a ladder variant) names, with the defaults of
+    profiles.schema.yaml: keyword arguments of SphereBoundary and calibration.a_g_for."""
+    return {"iterations": int(p.get("iterations", 3)), "scaling": p.get("scaling", "none"),
+            "fraction": float(p.get("fraction", 0.9))}
+
+
 def get(name: str, table: dict, what: str):
     if name not in table:
         raise SceneError(f"unknown {what} {name!r}; allowed: {', '.join(table)}")
@@ -106,8 +113,7 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
         "fluid": {"nu": nu, "dtype": prof.get("dtype", "float64")},
         "particles": {
             "radius": a, "density_ratio": rr, "gravity": [0.0, 0.0, -g],
-            "ibm": {"iterations": prof.get("iterations", 3), "scaling": prof.get("scaling", "none"),
-                    "fraction": prof.get("fraction", 0.9)},
+            "ibm": profile_forcing(prof),
             "bed": {"path": str(bed_path)},
             "collisions": {"enabled": True, "restitution": case["restitution"], "friction": case["friction"]},
             "lubrication": {"enabled": bool(case["lubrication"]), "delta": case["delta"], "eps": case["eps"]},

@@ -140,15 +140,13 @@ def cmd_check(args) -> int:
     print(f"  memory       {info.memory_bytes / 2**20:.1f} MiB ({scene['fluid']['dtype']})")
     p = scene.get("particles")
     if p:
-        from .calibration import a_g_for
+        from .calibration import a_g_for_scene
         from .ibm import surface_points
         from .particles import KINDS, sphere_list
 
         kinds = [KINDS[k] if isinstance(k, str) else int(k) for k in sphere_list(scene)[3]]
         ibm = p["ibm"]
-        a_g = a_g_for(p["radius"], scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"],
-                      iterations=ibm["iterations"], spacing=ibm["spacing"], scaling=ibm["scaling"],
-                      fraction=ibm["fraction"])
+        a_g = a_g_for_scene(scene)
         n_pts = len(surface_points(a_g, ibm["spacing"])[0])
         counts = ", ".join(f"{kinds.count(v)} {k}" for k, v in KINDS.items() if kinds.count(v))
         print(f"  spheres      {len(kinds)} ({counts}); a = {p['radius']:g}, a_g = {a_g:.4f}, "

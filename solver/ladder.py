@@ -17,14 +17,13 @@ from pathlib import Path
 
 from . import analytic
 from .calibration import a_g_for, measure_quasi_steady
+from .cases import _validated, profile_forcing
 from .scene import CONFIG_DIR
 
 LADDER = CONFIG_DIR / "ladder.yaml"
 
 
 def load_measure(path: Path = LADDER) -> dict:
-    from .cases import _validated
-
     m = _validated(Path(path), "ladder.schema.yaml")
     m.setdefault("variants", [])
     return m
@@ -55,17 +54,17 @@ def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = Tr
     variants, for the forcing variants of config/ladder.yaml; each row names its rungs."""
     measure = load_measure() if measure is None else measure
     rungs: dict[tuple, list[str]] = {}
+    def key(a, nu, dtype, forcing):
+        return (float(a), float(nu), dtype, *profile_forcing(forcing).values())
+
     for name, p in profiles.items():
-        key = (float(p["a"]), float(p["nu"]), int(p.get("iterations", 3)), p.get("dtype", "float64"),
-               p.get("scaling", "none"), float(p.get("fraction", 0.9)))
-        rungs.setdefault(key, []).append(name)
+        rungs.setdefault(key(p["a"], p["nu"], p.get("dtype", "float64"), p), []).append(name)
     if variants:
         nu0 = next(iter(profiles.values()))["nu"] if profiles else 0.1
         for v in measure["variants"]:
-            rungs.setdefault((float(v["a"]), float(nu0), int(v["iterations"]), "float64", v.get("scaling", "none"),
-                              float(v.get("fraction", 0.9))), [])
+            rungs.setdefault(key(v["a"], nu0, "float64", v), [])
     rows = []
-    for (a, nu, it, dtype, scaling, fraction), names in rungs.items():
+    for (a, nu, dtype, it, scaling, fraction), names in rungs.items():
         for r in array_drag_errors(a, nu, it, dtype=dtype, boxes=measure["array_box_over_a"],
                                    re_p=measure["re_p"], relax_times=measure["relax_times"], scaling=scaling,
                                    fraction=fraction):

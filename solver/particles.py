@@ -183,7 +183,7 @@ def scene_problems(scene: dict) -> list[str]:
     p = scene.get("particles")
     if not p:
         return []
-    from .calibration import a_g_for
+    from .calibration import a_g_for_scene
     from .errors import SceneError
 
     problems = []
@@ -235,10 +235,8 @@ def scene_problems(scene: dict) -> list[str]:
         problems.append(f"'particles.density_ratio' = {p['density_ratio']:g} with free spheres; allowed: > "
                         f"limits.density_ratio_min = {scene['limits']['density_ratio_min']:g} (explicit coupling "
                         f"is unstable for lighter spheres)")
-    ibm = p["ibm"]
     try:
-        a_g_for(a, scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"], iterations=ibm["iterations"],
-                spacing=ibm["spacing"], scaling=ibm["scaling"], fraction=ibm["fraction"])
+        a_g_for_scene(scene)
     except SceneError as exc:
         problems.extend(f"'particles.radius': {m}" for m in exc.problems)
     return problems

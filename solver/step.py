@@ -32,16 +32,13 @@ class Step:
         self.residual = None
         self.models = ["fluid"] + (["walls"] if scene["boundaries"]["z"] == "walls" else [])
         if p:
-            from .calibration import a_g_for
+            from .calibration import a_g_for_scene
             from .ibm import SphereBoundary
             from .particles import from_scene as spheres_from_scene
 
             self.spheres = spheres_from_scene(scene)
             ibm = p["ibm"]
-            a_g = a_g_for(p["radius"], scene["fluid"]["nu"], ibm["kernel"], scene["fluid"]["dtype"],
-                          iterations=ibm["iterations"], spacing=ibm["spacing"], scaling=ibm["scaling"],
-                          fraction=ibm["fraction"])
-            self.ibm = SphereBoundary(a_g, ibm["spacing"], ibm["kernel"], ibm["iterations"], ibm["scaling"],
+            self.ibm = SphereBoundary(a_g_for_scene(scene), ibm["spacing"], ibm["kernel"], ibm["iterations"], ibm["scaling"],
                                       ibm["fraction"])
             if self.spheres.free.any():
                 self.spheres.set_virtual_inertia(*self.ibm.constraint_inertia())

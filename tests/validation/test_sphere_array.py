@@ -14,10 +14,9 @@ from solver.ladder import array_drag_errors
 
 
 def _paper_forcing():
-    from solver.cases import load_profiles
+    from solver.cases import load_profiles, profile_forcing
 
-    p = load_profiles()["paper"]
-    return {"iterations": p["iterations"], "scaling": p.get("scaling", "none"), "fraction": p.get("fraction", 0.9)}
+    return profile_forcing(load_profiles()["paper"])
 
 
 def _drag_ratio(L, forcing=None):
