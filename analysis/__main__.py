@@ -1,10 +1,11 @@
 """python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]"""
 import argparse
-import json
 import sys
-from pathlib import Path
 
 import xarray as xr
+
+from solver.contract.files import write_json
+from solver.contract.layout import require
 
 from .numbers import case_numbers, cost_table, load_case_numbers, numbers_table, write_table
 
@@ -22,8 +23,8 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     if args.command == "case":
         with xr.open_dataset(args.dataset) as ds:
-            Path(args.output).parent.mkdir(parents=True, exist_ok=True)
-            Path(args.output).write_text(json.dumps(case_numbers(ds.load()), indent=1))
+            ds = require(ds.load(), what=args.dataset)
+        write_json(case_numbers(ds), args.output)
         return 0
     per_case = load_case_numbers(args.inputs)
     write_table(numbers_table(per_case), args.output)

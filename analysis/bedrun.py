@@ -1,76 +1,62 @@
 """Measures of a sheared-bed dataset (one case at one profile), as the paper defines them.
 
-Reads the dataset only (variables of solver/simulation.py; lengths in lattice spacings, times in
-steps, a and the scene in the attributes). Windows are in steps; `window(ds)` is the dataset's
-own averaging window (from attribute `average_from` to the end).
+Reads the dataset only (its layout: config/schema/dataset.contract.yaml; lengths in lattice
+spacings, times in steps, a and the scene in the attributes). The measures the run's summary
+shares (gamma0, Re, theta, k*, bed height) are solver/contract/measures.py's. Windows are in
+steps; `window(ds)` is the dataset's own averaging window.
 """
 from __future__ import annotations
 
 import numpy as np
 import xarray as xr
-import yaml
+
+from solver.contract import measures
 
 
-def scene(ds: xr.Dataset) -> dict:
-    return yaml.safe_load(ds.attrs["scene"])
+scene = measures.scene_of
 
 
 def window(ds: xr.Dataset, start=None, end=None) -> xr.DataArray:
-    """Boolean mask over `time`: start <= t <= end (defaults: the dataset's averaging window)."""
+    """Boolean mask over `time`: start <= t <= end; without either, the dataset's own averaging
+    window (solver/contract/measures.py::averaging_window)."""
+    if start is None and end is None:
+        return measures.averaging_window(ds)
     t = ds.time
     start = ds.attrs.get("average_from", 0) if start is None else start
     end = int(t[-1]) if end is None else end
     return (t >= start) & (t <= end)
 
 
-def fit_slope(z, u, z_lo, z_hi) -> float:
-    """Least-squares slope du/dz over z_lo <= z <= z_hi (finite values only)."""
-    z = np.asarray(z, dtype=float)
-    u = np.asarray(u, dtype=float)
-    sel = (z >= z_lo) & (z <= z_hi) & np.isfinite(u)
-    if sel.sum() < 3:
-        raise ValueError(f"fewer than 3 points between z = {z_lo:g} and {z_hi:g}")
-    return float(np.polyfit(z[sel], u[sel], 1)[0])
+def shear_numbers(ds: xr.Dataset, win=None) -> dict:
+    """gamma0, Re and theta over the window, as the run's summary computes them (the fit range
+    is the scene's diagnostics.fit_above_bed / fit_below_top; solver/contract/measures.py)."""
+    s = measures.shear_numbers(ds, window(ds) if win is None else win)
+    if not np.isfinite(s["gamma0"]):
+        raise ValueError(f"no shear rate measurable in the fit range z = {s['fit_z'][0]:g} to {s['fit_z'][1]:g}")
+    return s
 
 
-def shear_numbers(ds: xr.Dataset, above_bed=2.0, below_top=1.0, win=None) -> dict:
-    """gamma0 (slope of the time-averaged interstitial profile from above_bed radii above the
-    bed's top to below_top radii under the top wall, paper Sec. II), Re = gamma0 a^2 / nu and
-    theta = nu gamma0 / (g (rho_p/rho - 1) 2a)."""
-    a, nu = float(ds.attrs["a"]), float(ds.attrs["nu"])
-    win = window(ds) if win is None else win
-    ux = ds.ux_interstitial.where(win, drop=True).mean("time")
-    h = float(ds.bed_height.where(win, drop=True).mean())
-    g0 = fit_slope(ds.z, ux, h + a + above_bed * a, float(ds.attrs["H"]) - below_top * a)
-    p = scene(ds)["particles"]
-    g = float(np.linalg.norm(p["gravity"]))
-    return {"gamma0": g0, "Re": g0 * a * a / nu,
-            "theta": nu * g0 / (g * (p["density_ratio"] - 1.0) * 2.0 * a) if g > 0 else float("nan")}
+def n_top(ds: xr.Dataset) -> int:
+    """The spheres whose mean height is the bed height (the scene's diagnostics.n_top: 44, Fig. 5)."""
+    return int(scene(ds)["diagnostics"]["n_top"])
 
 
-def top_spheres(z: np.ndarray, n_top: int = 44) -> np.ndarray:
-    """Indices of the n_top highest sphere centres."""
-    return np.argsort(np.asarray(z))[::-1][:n_top]
-
-
-def bed_height_roughness(ds: xr.Dataset, n_top: int = 44, win=None) -> dict:
+def bed_height_roughness(ds: xr.Dataset, win=None) -> dict:
     """Time averages over the window of the bed height (mean centre height of the n_top highest
     spheres, Fig. 5) and of its roughness z_rms (their RMS spread), both in radii."""
     a = float(ds.attrs["a"])
     win = window(ds) if win is None else win
     z = ds.position.sel(component="z").where(win, drop=True).values / a
-    tops = np.array([zz[top_spheres(zz, n_top)] for zz in z])
+    tops = np.array([measures.top_heights(zz, n_top(ds)) for zz in z])
     return {"bed_height": float(tops.mean(axis=1).mean()), "z_rms": float(tops.std(axis=1).mean())}
 
 
 def kinetic_energy(ds: xr.Dataset, gamma0: float, win=None) -> dict:
-    """<k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over the mobile spheres (Fig. 5 caption): its time
-    series, and the mean and standard deviation over the window; n_p <k_p*> for Fig. 7."""
-    a = float(ds.attrs["a"])
+    """<k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over the mobile spheres (Fig. 5 caption;
+    solver/contract/measures.py::k_star): its time series, and the mean and standard deviation
+    over the window; n_p <k_p*> for Fig. 7."""
     win = window(ds) if win is None else win
-    mob = ds.fixed.values == 0
-    v = ds.velocity.values[:, mob]
-    k = 0.5 * (v**2).sum(axis=2).mean(axis=1) / (a * gamma0) ** 2
+    k = measures.k_star(ds, gamma0)
     kw = k[win.values]
     return {"k_star": k, "mean": float(kw.mean()), "std": float(kw.std()), "n_p": int(ds.particle.size),
             "total_mean": float(ds.particle.size * kw.mean())}
@@ -112,7 +98,7 @@ def velocity_pdf(ux: np.ndarray, Us: float, cutoff: float = 0.02, bins=None):
     return pdf, edges, float(s.mean()) if s.size else float("nan")
 
 
-def force_star(ds: xr.Dataset, n_top: int = 44, win=None) -> np.ndarray:
+def force_star(ds: xr.Dataset, win=None) -> np.ndarray:
     """F* = F_h / ((4/3) pi a^3 (rho_p - rho) g) of the n_top highest spheres at each sampled
     time in the window, shape (samples * n_top, 3) (Figs. 17, 18)."""
     a = float(ds.attrs["a"])
@@ -121,7 +107,8 @@ def force_star(ds: xr.Dataset, n_top: int = 44, win=None) -> np.ndarray:
     win = window(ds) if win is None else win
     z = ds.position.sel(component="z").values[win.values]
     F = ds.force.values[win.values]
-    return np.concatenate([F[i, top_spheres(z[i], n_top)] for i in range(len(z))]) / weight
+    top = n_top(ds)
+    return np.concatenate([F[i, measures.top_spheres(z[i], top)] for i in range(len(z))]) / weight
 
 
 def exceedance(values: np.ndarray, threshold: float = 1.0) -> float:

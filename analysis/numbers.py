@@ -6,7 +6,6 @@ per-case numbers with the paper's into rows (quantity, case, paper, ours, relati
 source)."""
 from __future__ import annotations
 
-import csv
 import json
 import math
 from pathlib import Path
@@ -14,6 +13,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 import yaml
+
+from solver.contract.files import write_csv
 
 from . import bedrun
 
@@ -35,7 +36,7 @@ def case_numbers(ds: xr.Dataset) -> dict:
     return {
         "case": ds.attrs.get("case", ""), "profile": ds.attrs.get("profile", ""),
         "theta_target": ds.attrs.get("theta_target"), "Re_target": ds.attrs.get("Re_target"),
-        **s, "k_star_mean": k["mean"], "k_star_std": k["std"], "n_p": k["n_p"],
+        "gamma0": s["gamma0"], "Re": s["Re"], "theta": s["theta"], "k_star_mean": k["mean"], "k_star_std": k["std"], "n_p": k["n_p"],
         "total_k_star_mean": k["total_mean"], "total_k_star_rms": float(k["n_p"] * k["std"]),
         "bed_height": b["bed_height"], "z_rms": b["z_rms"],
         "solids_flow_rate": bedrun.solids_flow_rate(ds, g0),
@@ -122,16 +123,7 @@ def critical_interval(per_case: dict, factor: float = 10.0):
     return lo, hi
 
 
-def write_table(rows: list[dict], path) -> None:
-    """CSV, written atomically (a temporary file in the same directory, then a rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    tmp.replace(path)
+write_table = write_csv  # the project's one atomic writer (solver/contract/files.py)
 
 
 def load_case_numbers(paths) -> dict:

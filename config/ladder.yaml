@@ -8,11 +8,11 @@
 array_box_over_a: [4.0, 3.0, 2.3333333333]   # array period L / a; L = round(box * a) lattice spacings
 re_p: 0.01                                   # particle Reynolds number U a / nu: creeping flow
 relax_times: 16      # run length in viscous box times L^2 / (4 pi^2 nu); the calibration box is reproduced within 0.3% in the drag
-# forcing variants shown beside the profiles' own settings (a, iterations)
+# forcing variants shown beside the profiles' own settings (a, and a particles.ibm section)
 variants:
-  - {a: 3.0, iterations: 2}
-  - {a: 3.0, iterations: 3}
-  - {a: 6.0, iterations: 1}
-  - {a: 6.0, iterations: 2}
-  - {a: 6.0, iterations: 3}                          # the paper rung before the row-sum scaling
-  - {a: 3.0, iterations: 1}                          # smoke and quick before the row-sum scaling
+  - {a: 3.0, ibm: {iterations: 2}}
+  - {a: 3.0, ibm: {iterations: 3}}
+  - {a: 6.0, ibm: {iterations: 1}}
+  - {a: 6.0, ibm: {iterations: 2}}
+  - {a: 6.0, ibm: {iterations: 3}}                          # the paper rung before the row-sum scaling
+  - {a: 3.0, ibm: {iterations: 1}}                          # smoke and quick before the row-sum scaling

@@ -1,5 +1,7 @@
 # The fidelity ladder (solver/cases.py turns a case and a profile into a scene). Lengths in
-# sphere radii, times in units of the nominal 1/gamma, unless a key says otherwise. The cost
+# sphere radii, times in units of the nominal 1/gamma, unless a key says otherwise. `ibm` is the
+# scene's particles.ibm section (its defaults are the scene schema's); dtype and mach_max are the
+# scene's fluid.dtype and limits.mach_max. The cost
 # and the error of each rung are measured in the book's coupled-step chapter.
 profiles:
   smoke:
@@ -15,9 +17,7 @@ profiles:
     snapshots: 2
     checkpoints: 4         # checkpoints over the run
     dtype: float64
-    iterations: 1          # one row-sum-scaled forcing pass (its own calibration entry), as quick
-    scaling: row_sum
-    fraction: 0.9
+    ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}   # one row-sum-scaled forcing pass, as quick
     mach_max: 0.35
   quick:
     description: >
@@ -35,11 +35,9 @@ profiles:
     snapshots: 4
     checkpoints: 12
     dtype: float64
-    # one row-sum-scaled forcing pass: dense-array drag 2% low at phi 0.33 (one plain pass: 11%)
-    # for ~15% more per step (python -m solver ladder; book, coupled-step chapter)
-    iterations: 1
-    scaling: row_sum
-    fraction: 0.9
+    # one row-sum-scaled forcing pass: its dense-array drag error against one plain pass is
+    # measured by python -m solver ladder (book, coupled-step chapter)
+    ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.35
   paper:
     description: the paper's settings (a = 6, nu = 0.1, 20a x 10a x 20a, to 300/gamma0, averages from 100/gamma0)
@@ -54,9 +52,6 @@ profiles:
     snapshots: 30
     checkpoints: 300
     dtype: float64
-    # one row-sum-scaled forcing pass: the dense-array drag of three plain passes (python -m
-    # solver ladder: within 0.1% up to phi 0.33) for about two thirds of their cost
-    iterations: 1
-    scaling: row_sum
-    fraction: 0.9
+    # one row-sum-scaled forcing pass, against three plain passes: python -m solver ladder
+    ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.3

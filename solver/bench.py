@@ -15,20 +15,45 @@ measured two ways:
 from __future__ import annotations
 
 import json
+import math
 import platform
+import tempfile
 import time
+from pathlib import Path
 
+import numba
 import numpy as np
+import xarray as xr
 
+from .calibration.table import a_g_for
+from .cases import case_scene, get, load_profiles
+from .config.schema import default_of
+from .config.settings import Forcing
+from .contract.files import write_netcdf
+from .coupling.stepper import Stepper
 from .fluid import Fluid
+from .ibm import SphereBoundary
+from .kernels.cpu import stream_copy, stream_copy_cached
 from .lattice import BYTES_PER_CELL
+from .particles.advance import advance
+from .particles.bed import generate, load_bed_config
+from .particles.lubrication import apply as lubricate
+from .particles.neighbours import build_neighbours
+from .scene import load_scene
 
-PAPER_GRID = (120, 60, 120)  # 20a x 10a x 20a at a = 6
+BENCH_PROFILE = "paper"  # the bench measures the paper's settings
+
+
+def paper_settings() -> dict:
+    """a, nu, grid (nx, ny, nz), forcing and bed overrides of the paper profile (config/profiles.yaml)."""
+    p = get(BENCH_PROFILE, load_profiles(), "profile")
+    a = float(p["a"])
+    grid = tuple(int(round(p[k] * a)) for k in ("L_over_a", "W_over_a", "H_over_a"))
+    return {"a": a, "nu": float(p["nu"]), "grid": grid, "forcing": Forcing.from_section(p.get("ibm")),
+            "dtype": p.get("dtype") or default_of("fluid.dtype"), "bed": [f"L_over_a={p['L_over_a']}", f"W_over_a={p['W_over_a']}"]}
 
 
 def stream_bandwidth(nbytes: int = 2**30, repeats: int = 6, nontemporal: bool = False) -> float:
-    from .kernels.cpu import stream_copy, stream_copy_cached
-
     copy = stream_copy if nontemporal else stream_copy_cached
     n = nbytes // 8
     a = np.ones(n)
@@ -42,7 +67,7 @@ def stream_bandwidth(nbytes: int = 2**30, repeats: int = 6, nontemporal: bool = 
     return 16 * n / best / 1e9
 
 
-def fluid_mlups(dtype: str, shape=PAPER_GRID, steps: int = 40, warmup: int = 4) -> float:
+def fluid_mlups(dtype: str, shape, steps: int = 40, warmup: int = 4) -> float:
     """Fluid step (TRT, walls with a moving top wall, no forcing: the paper's fluid-only grid)."""
     fl = Fluid(shape, nu=0.1, dtype=dtype, wall_velocity_top=(0.05, 0.0))
     fl.step(warmup)  # compiles, and touches every page of both lattices
@@ -54,9 +79,9 @@ def fluid_mlups(dtype: str, shape=PAPER_GRID, steps: int = 40, warmup: int = 4) 
     return fl.nx * fl.ny * fl.nz / best / 1e6
 
 
-def run(shape=PAPER_GRID, particles: bool = True) -> dict:
-    import numba
-
+def run(particles: bool = True) -> dict:
+    ps = paper_settings()
+    shape = ps["grid"]
     bw = stream_bandwidth()
     bw_nt = stream_bandwidth(nontemporal=True)
     res = {"bandwidth_GBps": bw, "bandwidth_nt_GBps": bw_nt, "grid": list(shape),
@@ -69,20 +94,14 @@ def run(shape=PAPER_GRID, particles: bool = True) -> dict:
         res[f"roofline_fraction_{dt}"] = m / roof
         res[f"roofline_fraction_nt_{dt}"] = m / (bw_nt * 1e9 / BYTES_PER_CELL[dt] / 1e6)
     if particles:
-        import tempfile
-        from pathlib import Path
-
-        from .bed import generate, load_bed_config
-        from .io import write_netcdf
-
         with tempfile.TemporaryDirectory() as tmp:
             bed_path = Path(tmp) / "bed.nc"
-            write_netcdf(generate(load_bed_config(["seed=1"]), progress=False), bed_path)
-            pu = particle_update(bed_path)
+            write_netcdf(generate(load_bed_config(["seed=1", *ps["bed"]]), progress=False), bed_path)
+            pu = particle_update(bed_path, ps)
             res.update(pu)
             fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
             res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
-            ib = ibm_step(bed_path)
+            ib = ibm_step(bed_path, ps)
             res.update(ib)
             res["ibm_over_fluid_step"] = ib["ibm_step_s"] / fluid_step_s
             bs = bed_step(bed_path)
@@ -109,10 +128,10 @@ def format_table(res: dict) -> str:
     if "coupled_particle_over_fluid_step" in res:
         lines.append(f"particle update of the coupled bed step (Newton-Euler + lubrication + collisions): "
                      f"{res['bed_step_particles_s'] * 1e3:.2f} ms = {res['coupled_particle_over_fluid_step']:.3f} "
-                     f"of the fluid step (target < 0.10)")
+                     f"of the fluid step")
     if "bed_step_s" in res:
         lines.append(f"coupled bed step, case B at the paper's settings: {res['bed_step_mlups']:.2f} MLUPS "
-                     f"({res['bed_step_over_fluid_mlups']:.2f} of the fluid-only MLUPS; target 0.5); per step "
+                     f"({res['bed_step_over_fluid_mlups']:.2f} of the fluid-only MLUPS); per step "
                      f"{res['bed_step_s'] * 1e3:.0f} ms = IBM {res['bed_step_ibm_s'] * 1e3:.0f} + fluid "
                      f"{res['bed_step_fluid_s'] * 1e3:.0f} + particles {res['bed_step_particles_s'] * 1e3:.0f}")
     if "ibm_step_s" in res:
@@ -128,24 +147,16 @@ def main(as_json: bool = False) -> int:
     return 0
 
 
-def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
-    """The particle update of the coupled step for the paper's 286 spheres (a = 6, nu = 0.1,
-    density ratio 4) on a poured bed at rest: net gravity, small random forces standing in for
-    the hydrodynamic ones, implicit lubrication and event-driven collisions (e = 1, mu = 0.1).
-    Returns seconds per step and collisions per second."""
-    import math
-
-    import xarray as xr
-
-    from .bed import generate, load_bed_config
-    from .collisions import advance, build_neighbours
-    from .lubrication import apply as lubricate
-
-    ds = xr.open_dataset(bed_path) if bed_path else generate(load_bed_config([f"seed={seed}"]), progress=False)
-    a = 6.0
-    x = np.column_stack([ds.x, ds.y, ds.z]) * a
-    fixed = ds.fixed.values.astype(bool)
-    box = (20 * a, 10 * a, 20 * a)
+def particle_update(bed_path, ps: dict, steps: int = 200) -> dict:
+    """The particle update of the coupled step for the paper's spheres (the paper profile's a
+    and nu, density ratio 4) on a poured bed at rest: net gravity, small random forces standing
+    in for the hydrodynamic ones, implicit lubrication and event-driven collisions (e = 1,
+    mu = 0.1). Returns seconds per step and collisions per second."""
+    with xr.open_dataset(bed_path) as ds:
+        x = np.column_stack([ds.x, ds.y, ds.z]) * ps["a"]
+        fixed = ds.fixed.values.astype(bool)
+    a, nu = ps["a"], ps["nu"]
+    box = tuple(float(n) for n in ps["grid"])
     rng = np.random.default_rng(0)
     v = np.zeros_like(x)
     w = np.zeros_like(x)
@@ -159,8 +170,8 @@ def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
         v[mob] += rng.normal(scale=2e-6, size=(mob.sum(), 3))
         start, partners = build_neighbours(x, fixed, 2 * a + 0.2 * a, box[0], box[1])
         force[:] = 0
-        lubricate(x, v, fixed, a, mass, 1.0, 0.1, 0.2 * a, 2e-4 * a, 1.0, box[0], box[1], start, partners, force)
-        return advance(x, v, w, fixed, a, 1.0, box, 1.0, 0.1, v_elastic=0.0, walls=(True, True),
+        lubricate(x, v, fixed, a, mass, 1.0, nu, 0.2 * a, 2e-4 * a, 1.0, box[0], box[1], start, partners, force)
+        return advance(x, v, w, fixed, a, 1.0, box, 1.0, 0.1, v_elastic=0.0, max_collisions=10**6, walls=(True, True),
                        neighbours=(start, partners, 2.2 * a))
 
     for _ in range(20):
@@ -172,24 +183,14 @@ def particle_update(bed_path=None, steps: int = 200, seed: int = 1) -> dict:
             "collisions_per_s": n / el if el > 0 else 0.0}
 
 
-def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
-    """The immersed-boundary forcing for the paper's 286 spheres (a = 6, calibrated a_g) on the
-    paper's grid, with the paper profile's forcing (passes, scaling), and the coupled fluid +
-    IBM step."""
-    import xarray as xr
-
-    from .bed import generate, load_bed_config
-    from .calibration import a_g_for
-    from .ibm import SphereBoundary
-
-    ds = xr.open_dataset(bed_path) if bed_path else generate(load_bed_config([f"seed={seed}"]), progress=False)
-    a = 6.0
-    x = np.column_stack([ds.x, ds.y, ds.z]) * a
-    fl = Fluid(PAPER_GRID, nu=0.1, wall_velocity_top=(0.01, 0.0), force_field=True)
-    from .cases import load_profiles, profile_forcing
-
-    forcing = profile_forcing(load_profiles()["paper"])
-    ib = SphereBoundary(a_g_for(a, 0.1, **forcing), **forcing)
+def ibm_step(bed_path, ps: dict, steps: int = 3) -> dict:
+    """The immersed-boundary forcing for the paper's spheres (calibrated a_g) on the paper's
+    grid, with the paper profile's forcing, and the coupled fluid + IBM step."""
+    with xr.open_dataset(bed_path) as ds:
+        x = np.column_stack([ds.x, ds.y, ds.z]) * ps["a"]
+    fl = Fluid(ps["grid"], nu=ps["nu"], wall_velocity_top=(0.01, 0.0), force_field=True)
+    forcing = ps["forcing"]
+    ib = SphereBoundary(a_g_for(ps["a"], ps["nu"], ps["dtype"], forcing), forcing)
     v = np.zeros_like(x)
     w = np.zeros_like(x)
     ib.force(fl, x, v, w)  # compile
@@ -203,41 +204,22 @@ def ibm_step(bed_path=None, steps: int = 3, seed: int = 1) -> dict:
         fl.step()
         t_fluid += time.perf_counter() - t
     npts = len(x) * len(ib.normals)
-    cells = PAPER_GRID[0] * PAPER_GRID[1] * PAPER_GRID[2]
-    return {"ibm_points": npts, "ibm_point_updates_per_s": npts * steps / t_ibm,
-            "ibm_forcing": f"{forcing['iterations']} pass(es)"
-                           + (f", {forcing['scaling']} scaling {forcing['fraction']:g}" if forcing["scaling"] != "none" else ""),
+    cells = fl.nx * fl.ny * fl.nz
+    return {"ibm_points": npts, "ibm_point_updates_per_s": npts * steps / t_ibm, "ibm_forcing": forcing.describe(),
             "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
 
 
 def bed_step(bed_path, steps: int = 10) -> dict:
-    """The coupled step of case B at the paper's settings (a = 6, nu = 0.1, 286 spheres on the
-    120 x 60 x 120 grid, the paper profile's forcing, collisions and lubrication), timed part by part
-    after the bed has been sheared for a few steps."""
-    import xarray as xr
-
-    from .cases import case_scene
-    from .scene import load_scene
-    from .step import Step
-
+    """The coupled step of case B at the paper's settings, timed operator by operator through the
+    stepper's own hooks (Stepper.timed) after the bed has been sheared for a few steps."""
     with xr.open_dataset(bed_path) as ds:
         h = float(ds.attrs["bed_height"])
-    st = Step(load_scene(case_scene("B", "paper", str(bed_path), h)))
+    st = Stepper(load_scene(case_scene("B", BENCH_PROFILE, str(bed_path), h)))
     st(3)
-    sp = st.spheres
-    parts = {"ibm": 0.0, "fluid": 0.0, "particles": 0.0}
-    for _ in range(steps):
-        t = time.perf_counter()
-        st.F, st.T, _ = st.ibm.force(st.fluid, sp.x, sp.v, sp.w, residual=False)
-        t1 = time.perf_counter()
-        st.fluid.step()
-        t2 = time.perf_counter()
-        st.particle_update()
-        t3 = time.perf_counter()
-        parts["ibm"] += t1 - t
-        parts["fluid"] += t2 - t1
-        parts["particles"] += t3 - t2
+    ops = st.timed(steps)
+    parts = {"ibm": ops.pop("immersed boundary"), "fluid": ops.pop("fluid"), "particles": sum(ops.values())}
     total = sum(parts.values()) / steps
     cells = st.fluid.h[0].size
     return {"bed_step_s": total, "bed_step_mlups": cells / total / 1e6,
-            **{f"bed_step_{k}_s": v / steps for k, v in parts.items()}}
+            **{f"bed_step_{k}_s": v / steps for k, v in parts.items()},
+            **{f"bed_step_op_{k.replace(' ', '_').replace('-', '_').lower()}_s": v / steps for k, v in ops.items()}}

@@ -11,7 +11,7 @@ run length, averaging window, precision). The scene they make:
 - one layer more or less (B+, B-) raises or lowers H by the layer's thickness, so that the
   liquid layer above the bed keeps its thickness, as in the paper (Sec. IV B).
 The shear rate the bed actually sees, gamma0, is measured in the run, and Re and theta are
-reported from it (solver/simulation.py).
+reported from it (solver/contract/measures.py).
 """
 from __future__ import annotations
 
@@ -19,36 +19,29 @@ import copy
 import math
 from pathlib import Path
 
-import jsonschema
-
+from .config.paths import CASES, PROFILES
+from .config.schema import default_of, fill_defaults, load_schema, validated_file
 from .errors import SceneError
-from .scene import CONFIG_DIR, _format_error, load_schema, read_yaml
 
-CASES = CONFIG_DIR / "cases.yaml"
-PROFILES = CONFIG_DIR / "profiles.yaml"
-
-
-def _validated(path: Path, schema_name: str) -> dict:
-    with open(path) as fh:
-        data = read_yaml(fh)
-    errors = list(jsonschema.Draft202012Validator(load_schema(CONFIG_DIR / "schema" / schema_name)).iter_errors(data))
-    if errors:
-        raise SceneError([f"{path.name}: {_format_error(e)}" for e in errors])
-    return data
+# case keys whose default is the scene schema's (the paper's values are the scene defaults)
+PHYSICS_KEYS = {"density_ratio": "particles.density_ratio", "restitution": "particles.collisions.restitution",
+                "friction": "particles.collisions.friction", "eps": "particles.lubrication.eps",
+                "delta": "particles.lubrication.delta"}
 
 
 def load_cases(path: Path = CASES) -> dict:
-    """Every case with its defaults filled in; `same_as` entries resolve to their case's
-    settings (keeping their own figures)."""
-    data = _validated(Path(path), "cases.schema.yaml")
+    """Every case with its defaults filled in (cases.yaml `defaults`, then the scene schema's for
+    PHYSICS_KEYS); `same_as` entries resolve to their case's settings."""
+    data = validated_file(Path(path), "cases.schema.yaml")
+    physics = {k: default_of(dotted) for k, dotted in PHYSICS_KEYS.items()}
     out = {}
     for name, c in data["cases"].items():
         base = c
         if "same_as" in c:
             if c["same_as"] not in data["cases"]:
                 raise SceneError(f"cases.yaml: '{name}.same_as' = {c['same_as']!r} is not a case")
-            base = {**data["cases"][c["same_as"]], "figures": c.get("figures", [])}
-        merged = {**copy.deepcopy(data["defaults"]), **base, "name": name}
+            base = data["cases"][c["same_as"]]
+        merged = {**physics, **copy.deepcopy(data["defaults"]), **base, "name": name}
         if "same_as" in c:
             merged["same_as"] = c["same_as"]
         for key in ("theta", "Re"):
@@ -59,14 +52,17 @@ def load_cases(path: Path = CASES) -> dict:
 
 
 def load_profiles(path: Path = PROFILES) -> dict:
-    return _validated(Path(path), "profiles.schema.yaml")["profiles"]
+    """Every profile, with the profiles schema's own defaults (snapshots, checkpoints) filled;
+    the keys that are scene keys (ibm, dtype, mach_max) stay as given, so that the scene schema
+    fills what a profile leaves out."""
+    profiles = validated_file(Path(path), "profiles.schema.yaml")["profiles"]
+    sub = load_schema("profiles.schema.yaml")["properties"]["profiles"]["additionalProperties"]
+    return {name: fill_defaults(copy.deepcopy(p), sub) for name, p in profiles.items()}
 
 
-def profile_forcing(p: dict) -> dict:
-    """The direct forcing a profile (or a ladder variant) names, with the defaults of
-    profiles.schema.yaml: keyword arguments of SphereBoundary and calibration.a_g_for."""
-    return {"iterations": int(p.get("iterations", 3)), "scaling": p.get("scaling", "none"),
-            "fraction": float(p.get("fraction", 0.9))}
+def names(path: Path = PROFILES) -> list[str]:
+    """The profile names (profiles.yaml owns them: the workflow and the CLI take them from here)."""
+    return list(load_profiles(path))
 
 
 def get(name: str, table: dict, what: str):
@@ -101,8 +97,8 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
     steps = int(math.ceil(prof["run"] / gamma))
     interval = max(1, steps // prof["samples"])
     steps = interval * int(math.ceil(steps / interval))
-    snaps = prof.get("snapshots", 0)
-    cps = prof.get("checkpoints", 0)
+    snaps = prof["snapshots"]
+    cps = prof["checkpoints"]
     return {
         "name": f"{case_name}@{profile_name}",
         "description": f"case {case_name} of Derksen (2011) at the {profile_name} profile; targets theta = "
@@ -110,10 +106,10 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
         "domain": {"nx": nx, "ny": ny, "nz": nz},
         "boundaries": {"z": "walls"},
         "walls": {"bottom": {"velocity": [0.0, 0.0]}, "top": {"velocity": [u0, 0.0]}},
-        "fluid": {"nu": nu, "dtype": prof.get("dtype", "float64")},
+        "fluid": {"nu": nu, **_given(prof, "dtype")},
         "particles": {
             "radius": a, "density_ratio": rr, "gravity": [0.0, 0.0, -g],
-            "ibm": profile_forcing(prof),
+            "ibm": copy.deepcopy(prof.get("ibm", {})),
             "bed": {"path": str(bed_path)},
             "collisions": {"enabled": True, "restitution": case["restitution"], "friction": case["friction"]},
             "lubrication": {"enabled": bool(case["lubrication"]), "delta": case["delta"], "eps": case["eps"]},
@@ -123,5 +119,10 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
         "checkpoint": {"interval": interval * max(1, steps // interval // cps) if cps else 0},
         "run": {"steps": steps, "shear_rate_nominal": gamma},
         "output": {"interval": interval},
-        "limits": {"mach_max": prof.get("mach_max", 0.3)},
+        "limits": _given(prof, "mach_max"),
     }
+
+
+def _given(prof: dict, key: str) -> dict:
+    """{key: value} where the profile sets the scene key, {} where the scene schema's default holds."""
+    return {key: prof[key]} if key in prof else {}

@@ -2,6 +2,9 @@
 
 Exit codes: 0 success, 2 bad input (a refused scene), 1 anything else. Errors are printed as one
 line; set DERKSEN_DEBUG=1 for the traceback.
+
+Each command imports what it runs inside its own function: `check` then never loads numba or
+compiles a kernel, and a refused scene answers in well under a second.
 """
 from __future__ import annotations
 
@@ -10,8 +13,13 @@ import os
 import sys
 from pathlib import Path
 
+from .config.enums import DeltaKernel, FluidDtype, Scaling, values
+from .config.settings import Forcing
+from .errors import SceneError
+
 
 def _parser() -> argparse.ArgumentParser:
+    f0 = Forcing.from_section()  # the scene schema's forcing defaults
     p = argparse.ArgumentParser(prog="python -m solver", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run a scene and write its dataset (netCDF)")
@@ -34,15 +42,17 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--no-progress", action="store_true")
     k = sub.add_parser("calibrate", help="hydrodynamic-radius calibration: add an entry to config/calibration.yaml")
     k.add_argument("--a", type=float, required=True, help="target hydrodynamic radius (lattice spacings)")
-    k.add_argument("--nu", type=float, default=0.1)
-    k.add_argument("--kernel", default="roma3", choices=["roma3", "peskin4"])
-    k.add_argument("--dtype", default="float64", choices=["float64", "float32"])
+    k.add_argument("--nu", type=float, default=0.1, help="kinematic viscosity (default 0.1, every profile's)")
+    k.add_argument("--kernel", default=f0.kernel, choices=values(DeltaKernel))
+    k.add_argument("--dtype", default=values(FluidDtype)[0], choices=values(FluidDtype))
     k.add_argument("--box", type=float, default=4.0, help="box side in units of a (default 4)")
-    k.add_argument("--iterations", type=int, default=3, help="direct-forcing iterations per step (default 3)")
-    k.add_argument("--spacing", type=float, default=0.7, help="surface-point spacing (default 0.7)")
-    k.add_argument("--scaling", default="none", choices=["none", "row_sum"],
-                   help="scale each point's correction by fraction / its row sum (default none)")
-    k.add_argument("--fraction", type=float, default=0.9, help="fraction of the row-sum scaling (default 0.9)")
+    k.add_argument("--iterations", type=int, default=f0.iterations,
+                   help=f"direct-forcing iterations per step (default {f0.iterations})")
+    k.add_argument("--spacing", type=float, default=f0.spacing, help=f"surface-point spacing (default {f0.spacing})")
+    k.add_argument("--scaling", default=f0.scaling, choices=values(Scaling),
+                   help=f"scale each point's correction by fraction / its row sum (default {f0.scaling})")
+    k.add_argument("--fraction", type=float, default=f0.fraction,
+                   help=f"fraction of the row-sum scaling (default {f0.fraction})")
     cs = sub.add_parser("case", help="run a case of the paper (config/cases.yaml) at a fidelity profile")
     cs.add_argument("case", help="case name, e.g. B")
     cs.add_argument("--profile", default="quick", help="profile of config/profiles.yaml (default quick)")
@@ -68,12 +78,11 @@ def _partial_path(out: Path) -> Path:
 
 
 def cmd_run(args) -> int:
+    from .contract.files import write_netcdf
     from .errors import InstabilityError
-    from .io import write_netcdf
+    from .run.checkpoint import remove
+    from .run.loop import run_scene
     from .scene import load_scene
-    from .simulation import run_scene
-
-    from .checkpoint import remove
 
     scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set)
     out = Path(args.output)
@@ -97,10 +106,9 @@ def cmd_run(args) -> int:
 def cmd_case(args) -> int:
     import xarray as xr
 
-    from .bed import generate, load_bed_config
     from .cases import bed_config_overrides, case_scene, get, load_cases, load_profiles
-    from .errors import SceneError
-    from .io import write_netcdf
+    from .contract.files import write_netcdf
+    from .particles.bed import generate, load_bed_config
     from .scene import dump_scene, load_scene
 
     if not args.print_scene and not args.output:
@@ -140,18 +148,18 @@ def cmd_check(args) -> int:
     print(f"  memory       {info.memory_bytes / 2**20:.1f} MiB ({scene['fluid']['dtype']})")
     p = scene.get("particles")
     if p:
-        from .calibration import a_g_for_scene
-        from .ibm import surface_points
-        from .particles import KINDS, sphere_list
+        from .calibration.table import a_g_for_scene
+        from .config.enums import SphereKind
+        from .particles.layout import sphere_list
+        from .surface import point_count
 
-        kinds = [KINDS[k] if isinstance(k, str) else int(k) for k in sphere_list(scene)[3]]
-        ibm = p["ibm"]
+        kinds = [SphereKind.parse(k) for k in sphere_list(scene)[3]]
+        forcing = Forcing.of_scene(scene)
         a_g = a_g_for_scene(scene)
-        n_pts = len(surface_points(a_g, ibm["spacing"])[0])
-        counts = ", ".join(f"{kinds.count(v)} {k}" for k, v in KINDS.items() if kinds.count(v))
+        n_pts = point_count(a_g, forcing.spacing)
+        counts = ", ".join(f"{kinds.count(k)} {k.label}" for k in SphereKind if kinds.count(k))
         print(f"  spheres      {len(kinds)} ({counts}); a = {p['radius']:g}, a_g = {a_g:.4f}, "
-              f"{n_pts} surface points each, {ibm['kernel']}, {ibm['iterations']} forcing iterations"
-              + (f", {ibm['scaling']} scaling ({ibm['fraction']:g})" if ibm["scaling"] != "none" else ""))
+              f"{n_pts} surface points each, {forcing.describe()}")
         on = [m for m in ("collisions", "lubrication") if p[m]["enabled"]]
         print(f"  particle models  {', '.join(on) if on else 'none besides the fluid coupling'}; "
               f"density ratio {p['density_ratio']:g}, gravity {p['gravity']}")
@@ -159,8 +167,8 @@ def cmd_check(args) -> int:
 
 
 def cmd_bed(args) -> int:
-    from .bed import generate, load_bed_config
-    from .io import write_netcdf
+    from .contract.files import write_netcdf
+    from .particles.bed import generate, load_bed_config
 
     sets = list(args.set)
     if args.seed is not None:
@@ -176,15 +184,14 @@ def cmd_bed(args) -> int:
 
 
 def cmd_calibrate(args) -> int:
-    from .calibration import add_entry, calibrate, calibrate_command
-    from .errors import SceneError
+    from .calibration.measure import calibrate
+    from .calibration.table import add_entry, calibrate_command
 
-    if not 0.0 < args.fraction <= 1.0:
-        raise SceneError(f"calibrate: --fraction {args.fraction}; allowed: 0 < fraction <= 1")
-    m = calibrate(args.a, args.nu, args.kernel, args.dtype, args.box, iterations=args.iterations,
-                  spacing=args.spacing, scaling=args.scaling, fraction=args.fraction)
-    add_entry(m, calibrate_command(args.a, args.nu, args.kernel, args.dtype, args.iterations, args.spacing,
-                                   args.scaling, args.fraction, box=args.box))
+    # the forcing options go through the scene schema's particles.ibm section: same ranges, same refusals
+    forcing = Forcing.from_section({"kernel": args.kernel, "iterations": args.iterations, "spacing": args.spacing,
+                                    "scaling": args.scaling, "fraction": args.fraction})
+    m = calibrate(args.a, args.nu, args.dtype, forcing, args.box)
+    add_entry(m, calibrate_command(args.a, args.nu, args.dtype, forcing, box=args.box))
     print(f"a = {m['a']:.4f} for a_g = {m['a_g']:.4f} (a - a_g = {m['a'] - m['a_g']:.4f}); "
           f"no-slip residual {100 * m['residual_over_U']:.2f}% of U; written to config/calibration.yaml")
     return 0
@@ -207,15 +214,13 @@ def cmd_ladder(args) -> int:
         rows = rung_errors(profiles, variants=not args.no_variants)
         print(format_rows(rows))
     if args.output:
-        from .io import write_csv
+        from .contract.files import write_csv
 
         write_csv(rows, args.output)
     return 0
 
 
 def main(argv=None) -> int:
-    from .errors import SceneError
-
     args = _parser().parse_args(argv)
     try:
         if args.command == "run":

@@ -13,24 +13,29 @@ import math
 import numpy as np
 
 from . import units
+from .config.enums import Collision
+from .config.schema import default_of
 from .errors import InstabilityError
 from .kernels import get_backend
 
 
 class Fluid:
-    def __init__(self, shape, nu, collision="trt", magic=3.0 / 16.0, dtype="float64",
+    def __init__(self, shape, nu, collision=None, magic=None, dtype=None,
                  z_periodic=False, wall_velocity_bottom=(0.0, 0.0), wall_velocity_top=(0.0, 0.0),
                  body_force=(0.0, 0.0, 0.0), force_field=False, backend="cpu"):
+        """A D3Q19 fluid on shape = (nx, ny, nz); collision, magic and dtype left out take the
+        scene schema's defaults (fluid.collision, fluid.magic, fluid.dtype)."""
+        collision = default_of("fluid.collision") if collision is None else collision
+        magic = default_of("fluid.magic") if magic is None else magic
+        dtype = default_of("fluid.dtype") if dtype is None else dtype
         self.nx, self.ny, self.nz = (int(n) for n in shape)
         self.shape = (self.nx, self.ny, self.nz)
         self.nu = float(nu)
         self.tau = units.tau_from_nu(nu)
-        if collision == "bgk":
+        if Collision(collision) is Collision.BGK:
             self.tau_minus = self.tau
-        elif collision == "trt":
-            self.tau_minus = units.trt_tau_minus(self.tau, magic)
         else:
-            raise ValueError(f"collision {collision!r}: allowed trt, bgk")
+            self.tau_minus = units.trt_tau_minus(self.tau, magic)
         self.collision = collision
         self.magic = (self.tau - 0.5) * (self.tau_minus - 0.5)
         self.omega_p = 1.0 / self.tau

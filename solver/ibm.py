@@ -1,9 +1,9 @@
 """Immersed boundary (direct forcing) for rigid spheres (paper Sec. III, second paragraph).
 
-Surface points. Each sphere's surface is a set of N points of near-uniform spacing (0.7 lattice
-spacings by default, as in the paper), placed on a golden-angle (Fibonacci) spiral; each point
-carries the volume dV = (4 pi a^2 / N) * 1 (Uhlmann 2005: surface element times one lattice
-spacing), so that spreading and interpolation are adjoint.
+Surface points (solver/surface.py). Each sphere's surface is a set of N points of near-uniform
+spacing (particles.ibm.spacing; the paper uses 0.7 lattice spacings), placed on a golden-angle
+(Fibonacci) spiral; each point carries the volume dV = (4 pi a^2 / N) * 1 (Uhlmann 2005: surface
+element times one lattice spacing), so that spreading and interpolation are adjoint.
 
 Direct forcing (Uhlmann 2005, with the multi-direct-forcing iterations of Luo et al. 2007):
 the fluid velocity u* (Guo's u, without the boundary force) is interpolated to the points with a
@@ -28,9 +28,9 @@ spheres at contact (or of a sphere and a wall) overlap, the row sums are larger,
 factor over-corrects there until the error grows without bound from step to step (measured:
 tests/unit/test_ibm.py). The fraction stays below 1 because across time steps the fluid carries
 the whole force f, twice the f/2 the correction assumes, so a smooth error is multiplied by
-1 - 2 fraction per step: 0.9 damps it by 0.8 (1 would leave it undamped). Measured (python -m
-solver ladder): one scaled pass at a = 6 gives the dense-array drag of three plain passes at
-two thirds of their cost.
+1 - 2 fraction per step: 0.9 damps it by 0.8 (1 would leave it undamped). What one scaled pass
+costs and carries against plain passes is measured by `python -m solver ladder` and `bench`
+(book, immersed-boundary chapter).
 
 Force and torque on a sphere are minus the sum of what was spread,
 F_ibm = -sum_L F_L dV_L and T_ibm = -sum_L (X_L - x_p) x F_L dV_L; for a free sphere the
@@ -47,29 +47,10 @@ import math
 import numba
 import numpy as np
 
+from .config.settings import Forcing
 from .kernels import ibm as K
 from .kernels.ibm import delta1  # noqa: F401  (the kernels' 1-D delta, for tests and docs)
-
-KERNELS = {"roma3": 0, "peskin4": 1}
-SUPPORT = {"roma3": 3, "peskin4": 4}
-SCALINGS = ("none", "row_sum")
-
-
-def surface_points(a: float, spacing: float = 0.7):
-    """Unit normals (N, 3) of N near-uniform points on a sphere of radius a, and dV per point."""
-    n = max(12, int(round(4 * math.pi * a * a / spacing**2)))
-    k = np.arange(n) + 0.5
-    z = 1 - 2 * k / n
-    r = np.sqrt(1 - z * z)
-    phi = math.pi * (3 - math.sqrt(5)) * k
-    nrm = np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
-    # consecutive spiral points lie 137.5 degrees apart; ordering them along bands of one
-    # spacing in z, and by azimuth within a band (alternating direction), makes neighbours in
-    # memory neighbours on the surface, which the interpolation and spreading caches like
-    band = np.floor((1 - z) * a / spacing).astype(np.int64)
-    az = np.arctan2(nrm[:, 1], nrm[:, 0])
-    order = np.lexsort((np.where(band % 2 == 0, az, -az), band))
-    return nrm[order].copy(), 4 * math.pi * a * a / n
+from .surface import surface_points
 
 
 class SphereBoundary:
@@ -78,23 +59,17 @@ class SphereBoundary:
     Work arrays are sized on the first call and reused, so a step allocates nothing of the
     size of the lattice or of the point set."""
 
-    def __init__(self, a_g: float, spacing: float = 0.7, kernel: str = "roma3", iterations: int = 1,
-                 scaling: str = "none", fraction: float = 0.9):
-        if kernel not in KERNELS:
-            raise ValueError(f"kernel {kernel!r}: allowed {', '.join(KERNELS)}")
-        if int(iterations) < 1:
-            raise ValueError(f"iterations {iterations}: at least 1")
-        if scaling not in SCALINGS:
-            raise ValueError(f"scaling {scaling!r}: allowed {', '.join(SCALINGS)}")
-        if not 0.0 < float(fraction) <= 1.0:
-            raise ValueError(f"fraction {fraction}: allowed 0 < fraction <= 1")
-        self.scaling = scaling
-        self.fraction = float(fraction)
+    def __init__(self, a_g: float, forcing: Forcing):
+        """Surface points of spheres of input radius a_g, forced as `forcing` says (a validated
+        particles.ibm section: Forcing.from_section)."""
+        self.forcing = forcing
+        self.scaling = forcing.scaling
+        self.fraction = forcing.fraction
         self.a_g = float(a_g)
-        self.normals, self.dV = surface_points(a_g, spacing)
-        self.kind = KERNELS[kernel]
-        self.m = SUPPORT[kernel]
-        self.iterations = int(iterations)
+        self.normals, self.dV = surface_points(a_g, forcing.spacing)
+        self.kind = forcing.delta.code
+        self.m = forcing.delta.support
+        self.iterations = forcing.iterations
         self._n = None
         self._grid = None
         # no scalar fields to interpolate beside the velocity
@@ -115,7 +90,7 @@ class SphereBoundary:
             self.order = np.empty(N, dtype=np.int64)
             # plain forcing scales every point by 1; row-sum scaling fills this each step
             self.scale = np.ones(N)
-            self.rows = np.empty((N, 1 if self.scaling == "row_sum" else 0))
+            self.rows = np.empty((N, 1 if self.forcing.scaled else 0))
             self._n = n_spheres
         grid = (fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic)
         if self._grid != grid:
@@ -124,7 +99,7 @@ class SphereBoundary:
             self.mask = np.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
             self.ustar = np.zeros((3, fluid.nz, fluid.ny, fluid.nx))
             # the spread point volumes, only where the scaling needs them
-            self.aux = np.zeros((1 if self.scaling == "row_sum" else 0, fluid.nz, fluid.ny, fluid.nx))
+            self.aux = np.zeros((1 if self.forcing.scaled else 0, fluid.nz, fluid.ny, fluid.nx))
             fluid.field[:] = 0.0
             self._grid = grid
 
@@ -153,7 +128,7 @@ class SphereBoundary:
             field = np.zeros((3, n, n, n))
             FL = np.empty((N, 3))
             scale = np.ones(N)
-            if self.scaling == "row_sum":
+            if self.forcing.scaled:
                 aux, rows = np.zeros((1, n, n, n)), np.empty((N, 1))
                 K.spread(FL, self.dV, i0, wts, True, order, starts, aux, numba.get_num_threads())
                 K.interpolate(field, aux, i0, wts, True, np.empty((N, 3)), rows)
@@ -204,12 +179,12 @@ class SphereBoundary:
         K.clear_marked(self.mask, fluid.field, self.aux, numba.get_num_threads())
         K.mark_supports(self.i0, self.m, zp, self.mask)
         K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar, numba.get_num_threads())
-        if self.scaling == "row_sum":
+        if self.forcing.scaled:
             # the point volumes spread and interpolated back: the row sums of the forcing
             K.spread(self.FL, self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux,
                      numba.get_num_threads())
         K.interpolate(self.ustar, self.aux, self.i0, self.wts, zp, self.Ustar, self.rows)
-        if self.scaling == "row_sum":
+        if self.forcing.scaled:
             self._row_scale(self.rows, self.scale)
         self._iterate(self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
                       self.starts, fluid.field, rho, residual, self.scale)

@@ -1,49 +1,52 @@
 """The error a rung of the fidelity ladder carries (config/profiles.yaml; measure in config/ladder.yaml).
 
 A rung sets the resolution a, the viscosity and the direct forcing (passes, scaling). Its hydrodynamic
-radius is calibrated in one dilute array (box side 4a, solids fraction 0.065; solver/calibration.py),
+radius is calibrated in one dilute array (box side 4a, solids fraction 0.065; solver/calibration/),
 so the drag there is right by construction. Inside the bed the spheres are far closer (phi =
 0.52-0.58, paper Sec. IV A: about 0.52), and what decides the flow through and over it is the
 drag at such packing: few lattice nodes between neighbouring surfaces, and the velocity that
 leaks through a surface forced in too few passes, both lower it. The measure: the drag on a
 fixed sphere of hydrodynamic radius a in simple cubic arrays of period L = round(box a), in creeping
-flow (quasi-steady method of solver/calibration.py), against Sangani & Acrivos (1982, full series
+flow (quasi-steady method of solver/calibration/), against Sangani & Acrivos (1982, full series
 of their Eq. (60)) at the nominal a, F / (6 pi mu a U K(2a/L)) - 1.
 """
 from __future__ import annotations
 
 import math
+import tempfile
+import time
 from pathlib import Path
 
 from . import analytic
-from .calibration import a_g_for, measure_quasi_steady
-from .cases import _validated, profile_forcing
-from .scene import CONFIG_DIR
-
-LADDER = CONFIG_DIR / "ladder.yaml"
+from .calibration.measure import measure_quasi_steady
+from .calibration.table import a_g_for
+from .cases import bed_config_overrides, case_scene, get, load_cases, load_profiles
+from .config.paths import LADDER
+from .config.schema import default_of, fill_defaults, load_schema, validated_file
+from .config.settings import Forcing
+from .contract.files import write_netcdf
+from .coupling.stepper import Stepper
+from .particles.bed import generate, load_bed_config
+from .scene import load_scene
 
 
 def load_measure(path: Path = LADDER) -> dict:
-    m = _validated(Path(path), "ladder.schema.yaml")
-    m.setdefault("variants", [])
-    return m
+    return fill_defaults(validated_file(Path(path), "ladder.schema.yaml"), load_schema("ladder.schema.yaml"))
 
 
-def array_drag_errors(a, nu=0.1, iterations=3, kernel="roma3", dtype="float64", spacing=0.7,
-                      boxes=(4.0, 3.0, 7 / 3), re_p=0.01, relax_times=16.0, scaling="none",
-                      fraction=0.9) -> list[dict]:
+def array_drag_errors(a, nu, dtype: str, forcing: Forcing, boxes, re_p, relax_times) -> list[dict]:
     """Relative drag error of a calibrated sphere (hydrodynamic radius a) in simple cubic arrays
-    of period round(box * a), one row per box (module docstring)."""
-    a_g = a_g_for(a, nu, kernel, dtype, iterations=iterations, spacing=spacing, scaling=scaling, fraction=fraction)
+    of period round(box * a), one row per box (module docstring); the measure's settings are
+    config/ladder.yaml's."""
+    a_g = a_g_for(a, nu, dtype, forcing)
     rows = []
     for box in boxes:
         L = int(round(box * a))
-        m = measure_quasi_steady(a_g, L, a, nu, kernel, dtype, iterations, spacing, re_p=re_p,
-                                 relax_times=relax_times, scaling=scaling, fraction=fraction)
+        m = measure_quasi_steady(a_g, L, a, nu, dtype, forcing, re_p=re_p, relax_times=relax_times)
         K = analytic.sangani_acrivos_K
         err = m["a"] * float(K(2 * m["a"] / L)) / (a * float(K(2 * a / L))) - 1.0
-        rows.append({"a": float(a), "nu": float(nu), "iterations": int(iterations), "dtype": dtype, "L": L,
-                     "scaling": scaling, "fraction": float(fraction),
+        rows.append({"a": float(a), "nu": float(nu), "iterations": forcing.iterations, "dtype": dtype, "L": L,
+                     "scaling": forcing.scaling, "fraction": forcing.fraction,
                      "phi": 4 * math.pi / 3 * (a / L) ** 3, "drag_error": err,
                      "residual_over_U": m["residual_over_U"], "steps": m["steps"]})
     return rows
@@ -54,20 +57,18 @@ def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = Tr
     variants, for the forcing variants of config/ladder.yaml; each row names its rungs."""
     measure = load_measure() if measure is None else measure
     rungs: dict[tuple, list[str]] = {}
-    def key(a, nu, dtype, forcing):
-        return (float(a), float(nu), dtype, *profile_forcing(forcing).values())
-
     for name, p in profiles.items():
-        rungs.setdefault(key(p["a"], p["nu"], p.get("dtype", "float64"), p), []).append(name)
-    if variants:
-        nu0 = next(iter(profiles.values()))["nu"] if profiles else 0.1
+        dtype = p.get("dtype") or default_of("fluid.dtype")
+        rungs.setdefault((float(p["a"]), float(p["nu"]), dtype, Forcing.from_section(p.get("ibm"))), []).append(name)
+    if variants and profiles:
+        # the variants change the forcing alone: at the first profile's viscosity and precision
+        first = next(iter(rungs))
         for v in measure["variants"]:
-            rungs.setdefault(key(v["a"], nu0, "float64", v), [])
+            rungs.setdefault((float(v["a"]), first[1], first[2], Forcing.from_section(v["ibm"])), [])
     rows = []
-    for (a, nu, dtype, it, scaling, fraction), names in rungs.items():
-        for r in array_drag_errors(a, nu, it, dtype=dtype, boxes=measure["array_box_over_a"],
-                                   re_p=measure["re_p"], relax_times=measure["relax_times"], scaling=scaling,
-                                   fraction=fraction):
+    for (a, nu, dtype, forcing), names in rungs.items():
+        for r in array_drag_errors(a, nu, dtype, forcing, boxes=measure["array_box_over_a"],
+                                   re_p=measure["re_p"], relax_times=measure["relax_times"]):
             rows.append({"rung": ", ".join(names) if names else "variant", **r})
     return rows
 
@@ -95,16 +96,7 @@ def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=Non
     timed over `steps` steps (after `warmup`, which includes compilation) once per bed variant (0,
     +1, -1 sphere layers: the grid and the sphere count), on the first case with that variant,
     and multiplied by each case's number of steps. The step's cost does not depend on theta or Re
-    beyond the collisions (under a tenth of the step at every rung, `python -m solver bench`)."""
-    import tempfile
-    import time
-
-    from .bed import generate, load_bed_config
-    from .cases import bed_config_overrides, case_scene, get, load_cases, load_profiles
-    from .io import write_netcdf
-    from .scene import load_scene
-    from .step import Step
-
+    beyond the collisions (a small part of the step at every rung, `python -m solver bench`)."""
     prof = get(profile_name, load_profiles(), "profile")
     runs = {n: c for n, c in load_cases().items() if "same_as" not in c}
     heights: dict[int, float] = {}
@@ -120,7 +112,7 @@ def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=Non
                 heights[layers] = float(ds.attrs["bed_height"])
             scene = case_scene(name, profile_name, str(bed), heights[layers])
             if layers not in per_step:
-                st = Step(load_scene(scene))
+                st = Stepper(load_scene(scene))
                 st(warmup)
                 t = time.perf_counter()
                 st(steps)

@@ -17,7 +17,7 @@ def _kernel_cache(tmp_path_factory):
 def run_shipped(name, *overrides):
     """Run a shipped scene with --set style overrides and return its dataset."""
     from solver.scene import load_scene
-    from solver.simulation import run_scene
+    from solver.run.loop import run_scene
 
     return run_scene(load_scene(name, list(overrides)), progress=False)
 

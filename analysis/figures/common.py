@@ -2,23 +2,24 @@
 PNG + PDF with a small metadata file (caption, inputs, the rule and script that made it)."""
 from __future__ import annotations
 
-import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from solver.contract.files import atomic_write, write_json
+from solver.contract.layout import require
+
 from .. import bedrun, style
 
 
 def open_cases(paths: dict) -> dict:
-    """{case: dataset} from {case: path}, loaded into memory (the files are closed)."""
+    """{case: dataset} from {case: path}, loaded into memory (the files are closed), each checked
+    against the dataset contract."""
     out = {}
     for name, p in paths.items():
         with xr.open_dataset(p) as ds:
-            out[name] = ds.load()
+            out[name] = require(ds.load(), what=str(p))
     return out
 
 
@@ -44,13 +45,10 @@ def save(fig, prefix, number: int, caption: str, inputs: dict, script: str) -> N
     prefix = Path(prefix)
     prefix.parent.mkdir(parents=True, exist_ok=True)
     for ext in ("png", "pdf"):
-        fd, tmp = tempfile.mkstemp(dir=prefix.parent, suffix=f".{ext}")
-        os.close(fd)
-        fig.savefig(tmp, format=ext)
-        os.replace(tmp, f"{prefix}.{ext}")
+        atomic_write(f"{prefix}.{ext}", lambda tmp: fig.savefig(tmp, format=ext))
     meta = {"figure": number, "caption": caption, "inputs": {k: str(v) for k, v in inputs.items()},
             "script": script, "rule": "figure", "command": f"python -m analysis.figures {number} ..."}
-    Path(f"{prefix}.json").write_text(json.dumps(meta, indent=1))
+    write_json(meta, f"{prefix}.json")
 
 
 def profile_panels(plt, data, keys, xlabels, names=None):

@@ -19,7 +19,6 @@ $defs:
       delta: {type: number, exclusiveMinimum: 0, description: lubrication cutoff gap, radii}
       bed_seed: {type: integer, minimum: 0, description: seed of the bed (independent seeds, independent beds)}
       extra_layers: {type: integer, minimum: -3, maximum: 3, description: sphere layers more or less (B+, B-)}
-      figures: {type: array, items: {type: integer, minimum: 1, maximum: 18}, description: the paper's figures using the case}
       same_as: {type: string, description: this entry is that case's run, named again for a figure}
       note: {type: string}
 properties:

@@ -17,9 +17,7 @@ properties:
     items:
       type: object
       additionalProperties: false
-      required: [a, iterations]
+      required: [a, ibm]
       properties:
         a: {type: number, minimum: 2, maximum: 16}
-        iterations: {type: integer, minimum: 1}
-        scaling: {enum: [none, row_sum], default: none}
-        fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9}
+        ibm: {$ref: "scene.schema.yaml#/properties/particles/properties/ibm"}

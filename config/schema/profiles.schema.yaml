@@ -23,8 +23,6 @@ properties:
         samples: {type: integer, minimum: 2, description: time-series samples over the run}
         snapshots: {type: integer, minimum: 0, default: 0, description: fluid snapshots over the run}
         checkpoints: {type: integer, minimum: 0, default: 0, description: checkpoints over the run}
-        dtype: {enum: [float64, float32], default: float64}
-        iterations: {type: integer, minimum: 1, default: 3, description: direct-forcing iterations}
-        scaling: {enum: [none, row_sum], default: none, description: "direct-forcing scaling (scene key particles.ibm.scaling)"}
-        fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9, description: fraction of the row-sum scaling}
-        mach_max: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.3}
+        dtype: {$ref: "scene.schema.yaml#/properties/fluid/properties/dtype"}
+        ibm: {$ref: "scene.schema.yaml#/properties/particles/properties/ibm"}
+        mach_max: {$ref: "scene.schema.yaml#/properties/limits/properties/mach_max"}

@@ -6,8 +6,11 @@ import numpy as np
 import pytest
 
 from solver import analytic
+from solver.config.settings import Forcing
 from solver.fluid import Fluid
 from solver.ibm import SphereBoundary, delta1, surface_points
+
+PLAIN = Forcing.from_section()  # the scene schema's default forcing (three plain passes)
 
 
 @pytest.mark.parametrize("kind,sum_sq", [(0, 0.5), (1, 3 / 8)])
@@ -35,7 +38,7 @@ def test_surface_points_are_near_uniform_at_0p7():
 def _moving_sphere(iterations, scaling="none"):
     L = 20
     fl = Fluid((L, L, L), 0.1, z_periodic=True, force_field=True)
-    ib = SphereBoundary(4.0, iterations=iterations, scaling=scaling)
+    ib = SphereBoundary(4.0, Forcing.from_section({"iterations": iterations, "scaling": scaling}))
     x = np.array([[10.2, 9.7, 10.4]])
     v = np.array([[0.01, -0.004, 0.002]])
     w = np.array([[0.0, 0.0015, -0.001]])
@@ -85,9 +88,9 @@ def test_hydrodynamic_radius_is_a_little_larger_than_the_input_radius():
     at steady state the force the boundary exerts balances the body force on the box (within
     0.5%), and the hydrodynamic radius exceeds a_g by at most half a lattice spacing (paper
     Sec. III; measured 0.44; at a_g = 3 it is 0.51)."""
-    from solver.calibration import measure
+    from solver.calibration.measure import measure
 
-    m = measure(5.6, 24, nu=0.1)
+    m = measure(5.6, 24, 0.1, "float64", Forcing.from_section())
     assert abs(m["drag_ibm_over_fLcube"] - 1) < 5e-3
     assert 0.0 < m["a"] - m["a_g"] <= 0.5
 
@@ -103,15 +106,15 @@ def test_sangani_acrivos_series_against_hasimoto_and_reference_values():
 
 
 def test_calibration_table_lookup_and_refusal():
-    from solver.calibration import a_g_for
+    from solver.calibration.table import a_g_for
     from solver.errors import SceneError
 
-    assert 5.4 < a_g_for(6.0, 0.1) < 5.6  # committed table: a = 6 needs a_g ~ 5.56
-    assert a_g_for(3.0, 0.1) < a_g_for(4.5, 0.1) < a_g_for(6.0, 0.1)
+    assert 5.4 < a_g_for(6.0, 0.1, "float64", PLAIN) < 5.6  # committed table: a = 6 needs a_g ~ 5.56
+    assert a_g_for(3.0, 0.1, "float64", PLAIN) < a_g_for(4.5, 0.1, "float64", PLAIN) < a_g_for(6.0, 0.1, "float64", PLAIN)
     with pytest.raises(SceneError, match="python -m solver calibrate --a 6.0 --nu 0.05"):
-        a_g_for(6.0, 0.05)
+        a_g_for(6.0, 0.05, "float64", PLAIN)
     with pytest.raises(SceneError, match="outside the calibration table"):
-        a_g_for(8.0, 0.1)
+        a_g_for(8.0, 0.1, "float64", PLAIN)
 
 
 def test_spreading_is_bit_identical_whatever_the_threads():
@@ -155,7 +158,7 @@ def _pair_in_flow(scaling, uniform_scale=None, steps=300):
     returns the boundary and the no-slip residual over the box-mean velocity every 100 steps."""
     L = 24
     fl = Fluid((L, L, L), 0.1, z_periodic=True, force_field=True, body_force=(2e-6, 0.0, 0.0))
-    ib = SphereBoundary(4.0, iterations=1, scaling=scaling)
+    ib = SphereBoundary(4.0, Forcing.from_section({"iterations": 1, "scaling": scaling}))
     x = np.array([[12.0, 7.85, 12.3], [12.0, 7.85 + 8.1, 12.3]])
     zero = np.zeros_like(x)
     out = []

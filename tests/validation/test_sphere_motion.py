@@ -60,10 +60,10 @@ def test_virtual_mass_scheme_keeps_the_rotation_stable():
     spin oscillates with growing amplitude (measured: x1.2 per step). The virtual-mass scheme
     (Schwarz, Kempe & Froehlich 2015) must converge where the explicit update diverges."""
     from solver.scene import load_scene
-    from solver.step import Step
+    from solver.coupling.stepper import Stepper
 
     def spin(virtual):
-        st = Step(load_scene("sphere_shear", ["run.steps=200"]))
+        st = Stepper(load_scene("sphere_shear", ["run.steps=200"]))
         if not virtual:
             st.spheres.set_virtual_inertia(0.0, 0.0)
         out = []

@@ -19,9 +19,9 @@ from tests.conftest import ROOT
 def beds(tmp_path_factory):
     """The beds the cases name, made once (each ~2-4 s); beds are in units of a, so one serves
     every profile (all profiles share L/a and W/a, which the check below would refuse otherwise)."""
-    from solver.bed import generate, load_bed_config
+    from solver.particles.bed import generate, load_bed_config
     from solver.cases import bed_config_overrides, load_cases, load_profiles
-    from solver.io import write_netcdf
+    from solver.contract.files import write_netcdf
 
     d = tmp_path_factory.mktemp("beds")
     prof = load_profiles()["quick"]

@@ -8,7 +8,7 @@ and stability). The paper prints the saturated form as (1/eps - 1/s), which chan
 eps; we read it as the saturated value (1/eps - 1/delta), continuous at s = eps, which is what
 saturation means. Tangential lubrication is not modelled, as in the paper.
 
-Integration: the force is stiff (validation.md: relaxation rate ~8 per step at s = eps at the
+Integration: the force is stiff (relaxation rate 2c/m of the order of 10 per step at s = eps at the
 paper's settings), so it is applied implicitly, after the other forces have updated the
 velocities. For one pair with coefficient c the normal relative velocity obeys
 m d(vn)/dt = (other forces) - 2 c vn (c vn for a fixed partner); backward Euler gives
@@ -24,7 +24,7 @@ import math
 
 from numba import njit
 
-from .collisions import _min_image
+from .neighbours import min_image
 
 
 @njit(cache=True, inline="always")
@@ -59,8 +59,8 @@ def apply(x, v, fixed, a, mass, rho, nu, delta, eps, dt, Lx, Ly, start, partners
                 continue  # each mobile pair once; mobile-fixed pairs from the mobile side
             if fixed[i]:
                 continue
-            rx = _min_image(x[j, 0] - x[i, 0], Lx)
-            ry = _min_image(x[j, 1] - x[i, 1], Ly)
+            rx = min_image(x[j, 0] - x[i, 0], Lx)
+            ry = min_image(x[j, 1] - x[i, 1], Ly)
             rz = x[j, 2] - x[i, 2]
             r = math.sqrt(rx * rx + ry * ry + rz * rz)
             s = r - 2.0 * a

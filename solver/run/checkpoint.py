@@ -12,11 +12,11 @@ from __future__ import annotations
 import hashlib
 import os
 import pickle
-import tempfile
 from pathlib import Path
 
-from .errors import SceneError
-from .scene import dump_scene
+from ..contract.files import stale_temporaries, write_pickle
+from ..errors import SceneError
+from ..scene import dump_scene
 
 VERSION = 1
 
@@ -33,19 +33,7 @@ def save(path, scene, step, rec, wall_time: float) -> None:
              "series": rec.series, "wall_time": wall_time}
     if sp is not None:
         state.update({"x": sp.x, "v": sp.v, "w": sp.w, "v_last": sp._v_last, "w_last": sp._w_last})
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(state, fh, protocol=pickle.HIGHEST_PROTOCOL)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)  # atomic: a kill leaves the old checkpoint or the new one
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_pickle(state, path)  # atomic: a kill leaves the old checkpoint or the new one
 
 
 def load(path, scene, step, rec):
@@ -53,7 +41,7 @@ def load(path, scene, step, rec):
     already spent, or None when there is no checkpoint."""
     if path is None:
         return None
-    for stale in Path(path).parent.glob(Path(path).name + ".*.tmp"):
+    for stale in stale_temporaries(path):
         stale.unlink()  # a save that was killed half-way; the checkpoint itself is whole
     if not Path(path).exists():
         return None

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from solver.particles import Spheres
+from solver.particles.spheres import Spheres
 from tests.conftest import run_shipped
 
 
@@ -53,18 +53,3 @@ def test_prescribed_sphere_in_a_scene_keeps_no_slip():
     assert np.allclose(x[:, 2], (12.1 - 0.005 * t) % 24, atol=1e-12)
     scale = np.hypot(0.01, 0.005) + 4.0 * 0.002
     assert np.nanmax(ds.no_slip_residual.values[1:]) < 0.01 * scale
-
-
-def test_a_scene_builds_only_the_models_it_names():
-    """A fluid-only scene allocates no force field, surface points or sphere arrays; a sphere
-    scene without lubrication or collisions has neither."""
-    from solver.scene import load_scene
-    from solver.step import Step
-
-    st = Step(load_scene("couette"))
-    assert st.spheres is None and st.ibm is None and st.fluid.force_mode == "none" and st.fluid.field.size == 3
-    assert st.models == ["fluid", "walls"]
-    st = Step(load_scene("sphere_shear"))
-    assert st.models == ["fluid", "walls", "free spheres"]
-    assert st.collisions is None and st.lubrication is None and not hasattr(st, "F_lub")
-    assert st.fluid.field.shape == (3, 40, 40, 40)

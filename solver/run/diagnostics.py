@@ -7,9 +7,9 @@ Profiles are on the lattice's cell layers (z_k = k + 1/2, i.e. a/6 at the paper'
   pi * int (a^2 - (z - z_i)^2) dz, over the layer volume nx * ny;
 - solids flux phi u_px(z) and phi-weighted angular velocity phi omega_y(z): the same volumes
   weighted with each sphere's u_x and omega_y.
-The bed height is the mean centre height of the n_top highest spheres (Fig. 5 caption); the
-overall shear rate gamma0 is the slope of the time-averaged interstitial profile over its linear
-part well above the bed (Sec. II), fitted by least squares.
+The bed height is the mean centre height of the n_top highest spheres (Fig. 5 caption;
+solver/contract/measures.py, which also fits the overall shear rate gamma0 to the recorded
+profiles).
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .bed import top_heights
+from ..contract.measures import top_heights
 
 
 @njit(cache=True)
@@ -102,12 +102,4 @@ class BedDiagnostics:
         return {"ux_interstitial": ux, "phi": phi, "solids_flux": flux, "phi_omega_y": wy}
 
     def bed_height(self, x) -> float:
-        return float(top_heights(x, self.n_top).mean())
-
-
-def shear_rate(z, ux, z_lo, z_hi) -> float:
-    """Least-squares slope of ux(z) over z_lo <= z <= z_hi."""
-    sel = (z >= z_lo) & (z <= z_hi) & np.isfinite(ux)
-    if sel.sum() < 3:
-        raise ValueError(f"fewer than 3 profile points between z = {z_lo:g} and {z_hi:g} for the shear-rate fit")
-    return float(np.polyfit(z[sel], ux[sel], 1)[0])
+        return float(top_heights(x[:, 2], self.n_top).mean())

@@ -12,7 +12,7 @@ until it reaches a. Far below 2-D random close packing (~0.82) this converges in
 
 Pour. The mobile spheres are placed at random, without overlap, in a cloud of solids fraction
 `drop_fraction` above the monolayer and fall under gravity with event-driven collisions
-(solver/collisions.py: restitution e, friction mu, the bottom wall and the fixed spheres as
+(solver/particles/advance.py: restitution e, friction mu, the bottom wall and the fixed spheres as
 obstacles) until every sphere is slower than rest_speed for rest_steps consecutive steps;
 then velocities are set to zero.
 """
@@ -26,20 +26,21 @@ import xarray as xr
 from numba import njit
 from tqdm.auto import tqdm
 
-from .collisions import advance, min_gap
-from .errors import SceneError
-from .io import provenance, variable
-from .scene import CONFIG_DIR, load_schema, read_yaml, validate_structure, apply_overrides
-
-BED_DEFAULTS = CONFIG_DIR / "bed.yaml"
-BED_SCHEMA = CONFIG_DIR / "schema" / "bed.schema.yaml"
+from ..config.overrides import apply_overrides
+from ..config.paths import BED_DEFAULTS
+from ..config.schema import load_schema, validate_structure
+from ..config.yamlio import dump_yaml, read_yaml_file
+from ..contract.files import provenance
+from ..contract.layout import variable
+from ..contract.measures import top_heights
+from ..errors import SceneError
+from .advance import advance
+from .neighbours import min_gap
 
 
 def load_bed_config(overrides=None, base: dict | None = None) -> dict:
-    if base is None:
-        with open(BED_DEFAULTS) as fh:
-            base = read_yaml(fh)
-    cfg = validate_structure(apply_overrides(base, overrides), load_schema(BED_SCHEMA))
+    base = read_yaml_file(BED_DEFAULTS) if base is None else base
+    cfg = validate_structure(apply_overrides(base, overrides), load_schema("bed.schema.yaml"))
     L, W = cfg["L_over_a"], cfg["W_over_a"]
     sigma = cfg["n_fixed"] * math.pi / (L * W)
     if sigma > 0.8:
@@ -166,20 +167,14 @@ def generate(cfg: dict, progress: bool = True) -> xr.Dataset:
 
 
 # ----------------------------------------------------------------------------- statistics
-def top_heights(x: np.ndarray, n_top: int = 44) -> np.ndarray:
-    """Centre heights of the n_top highest spheres, highest first: the bed height is their mean
-    (the paper's definition, Fig. 5 caption)."""
-    return np.sort(x[:, 2])[::-1][:n_top]
-
-
-def statistics(x: np.ndarray, fixed: np.ndarray, L: float, W: float, n_top: int = 44) -> dict:
+def statistics(x: np.ndarray, fixed: np.ndarray, L: float, W: float, n_top: int) -> dict:
     """Surface fraction sigma of the monolayer, bed height h (mean centre height of the n_top
     highest spheres, the paper's definition in Sec. IV A), roughness z_rms of those, and the
     overall solids volume fraction N (4/3) pi a^3 / (L W D) for two bed depths D (a = 1):
     `phi` up to the mean top surface, D = h + a, and `phi_envelope` up to the top of the highest
     sphere, D = max z + a. The paper does not say which volume its phi ~ 0.52 refers to; the
     envelope reading reproduces it (0.52-0.53), the mean-surface one gives 0.57-0.59."""
-    z = top_heights(x, n_top)
+    z = top_heights(x[:, 2], n_top)
     h = float(z.mean())
     vol = len(x) * 4 / 3 * math.pi
     return {"sigma": float(fixed.sum() * math.pi / (L * W)), "bed_height": h,
@@ -191,14 +186,10 @@ def bed_dataset(x, fixed, cfg, extra) -> xr.Dataset:
     L, W = float(cfg["L_over_a"]), float(cfg["W_over_a"])
     st = statistics(x, fixed, L, W, cfg["n_fixed"])
     ds = xr.Dataset(
-        {"x": variable(("sphere",), x[:, 0], "a", "streamwise centre position"),
-         "y": variable(("sphere",), x[:, 1], "a", "lateral centre position"),
-         "z": variable(("sphere",), x[:, 2], "a", "centre height above the bottom wall"),
-         "fixed": variable(("sphere",), fixed.astype(np.int8), "1", "1 for spheres glued to the bottom wall")},
-        coords={"sphere": variable(("sphere",), np.arange(len(x)), "1", "sphere index")})
-    import yaml
-
+        {"x": variable("x", x[:, 0], "bed"), "y": variable("y", x[:, 1], "bed"), "z": variable("z", x[:, 2], "bed"),
+         "fixed": variable("fixed", fixed.astype(np.int8), "bed")},
+        coords={"sphere": variable("sphere", np.arange(len(x)), "bed")})
     ds.attrs.update({"title": "granular bed", "length_unit": "sphere radius a", "L_over_a": L, "W_over_a": W,
                      "n_fixed": int(fixed.sum()), "n_mobile": int((~fixed).sum()), "seed": cfg["seed"],
-                     "config": yaml.safe_dump(copy.deepcopy(cfg), sort_keys=False), **st, **extra, **provenance()})
+                     "config": dump_yaml(copy.deepcopy(cfg)), **st, **extra, **provenance()})
     return ds

@@ -5,6 +5,7 @@ import xarray as xr
 import yaml
 
 from analysis import bedrun
+from solver.contract import measures
 
 A, NU, NZ, G, RR = 3.0, 0.1, 60, 2e-5, 4.0
 
@@ -25,7 +26,9 @@ def synthetic(gamma=1.5e-3, n=100, times=(0, 100, 200, 300), seed=0):
     force = np.zeros((nt, n, 3))
     force[..., 2] = np.linspace(0, 2, n) * (4 / 3 * np.pi * A**3 * (RR - 1) * G)
     phi = np.where(z < 30, 0.55, 0.0)
-    scene = {"particles": {"gravity": [0, 0, -G], "density_ratio": RR}}
+    scene = {"particles": {"gravity": [0, 0, -G], "density_ratio": RR},
+             "diagnostics": {"average_from": 100, "n_top": 44, "fit_above_bed": 2.0, "fit_below_top": 1.0}}
+    mobile = fixed == 0
     ds = xr.Dataset(
         {"ux_interstitial": (("time", "z"), np.tile(ux, (nt, 1))),
          "phi": (("time", "z"), np.tile(phi, (nt, 1))),
@@ -35,7 +38,9 @@ def synthetic(gamma=1.5e-3, n=100, times=(0, 100, 200, 300), seed=0):
          "position": (("time", "particle", "component"), pos),
          "velocity": (("time", "particle", "component"), vel),
          "force": (("time", "particle", "component"), force),
-         "fixed": (("particle",), fixed)},
+         "fixed": (("particle",), fixed),
+         # what the recorder writes: the mean over the mobile spheres of |u_p|^2 / 2
+         "kp_mean": (("time",), 0.5 * (vel[:, mobile] ** 2).sum(axis=2).mean(axis=1))},
         coords={"time": np.array(times), "z": z, "component": ["x", "y", "z"], "particle": np.arange(n)},
         attrs={"a": A, "nu": NU, "H": float(NZ), "average_from": 100, "scene": yaml.safe_dump(scene)})
     return ds
@@ -48,12 +53,12 @@ def test_shear_numbers_from_the_linear_part_above_the_bed():
     assert r["Re"] == pytest.approx(1.5e-3 * A * A / NU)
     assert r["theta"] == pytest.approx(NU * 1.5e-3 / (G * (RR - 1) * 2 * A))
     with pytest.raises(ValueError):
-        bedrun.fit_slope(ds.z, ds.ux_interstitial[0], 100, 200)
+        measures.fit_slope(ds.z, ds.ux_interstitial[0], 100, 200)
 
 
 def test_bed_height_roughness_and_kinetic_energy():
     ds = synthetic()
-    r = bedrun.bed_height_roughness(ds, n_top=44)
+    r = bedrun.bed_height_roughness(ds)
     z_top = np.linspace(3, 30, 100)[-44:] / A
     assert r["bed_height"] == pytest.approx(z_top.mean(), abs=1e-3)
     assert r["z_rms"] == pytest.approx(z_top.std(), abs=1e-3)
@@ -79,7 +84,7 @@ def test_velocity_pdf_cutoff_and_force_exceedance():
     assert mean == pytest.approx(0.5)  # the resting half is below 0.02 U_s and left out
     assert (pdf * np.diff(edges)).sum() == pytest.approx(1.0)
     ds = synthetic()
-    Fs = bedrun.force_star(ds, n_top=44)
+    Fs = bedrun.force_star(ds)
     assert Fs.shape == (3 * 44, 3)  # three samples in the window
     # the top 44 of 100 spheres carry F*_z from 2 * 56/99 to 2
     assert bedrun.exceedance(Fs[:, 2]) == pytest.approx(np.mean(np.linspace(0, 2, 100)[-44:] > 1))

@@ -2,7 +2,8 @@
 import pytest
 
 from solver.errors import SceneError
-from solver.scene import load_scene, parse_override, scene_info
+from solver.config.overrides import parse_override
+from solver.scene import load_scene, scene_info
 
 
 def refused(*overrides, base="couette"):

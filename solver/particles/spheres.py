@@ -14,8 +14,8 @@ with V = 4/3 pi a^3. The effective mass m_e = (rho_p - rho) V makes the explicit
 unstable as rho_p / rho -> 1, hence limits.density_ratio_min (1.2 after Uhlmann 2005).
 The forcing drives the fluid around the surface to the sphere's velocity within one step, so a
 change du_p of the sphere's velocity comes back in the next step's force as a reaction -m_s du_p
-(m_s, I_s: SphereBoundary.constraint_inertia, about 2-3 rho V and 3-5 rho I at a = 4-6 with
-three plain forcing passes or one row-sum-scaled pass). Explicitly that feeds back with a factor of about -m_s / m_e per
+(m_s, I_s: SphereBoundary.constraint_inertia, a few rho V and rho I; the book's immersed-boundary
+chapter gives the measured values). Explicitly that feeds back with a factor of about -m_s / m_e per
 step, and the spin of a sphere at the paper's density ratio 4 (a = 4) oscillates with growing
 amplitude (x1.2 per step; tests/validation/test_sphere_motion.py).
 We use the virtual-mass scheme of Schwarz, Kempe & Froehlich (2015, J. Comput. Phys. 281,
@@ -29,7 +29,7 @@ from the sum of the forces by m_s du(t) at any time, which vanishes when the mot
 Integration: symplectic (semi-implicit) Euler with the fluid time step (Hairer, Lubich & Wanner,
 Geometric Numerical Integration, 2nd ed. 2006, Sec. VI.3), u(t+1) as above, then positions over
 the step with u(t+1), in straight lines (or event-driven with collisions,
-solver/collisions.py). The paper does not state its integrator; this one is first order,
+solver/particles/advance.py). The paper does not state its integrator; this one is first order,
 which matches the first-order coupling of the forcing to the fluid step.
 """
 from __future__ import annotations
@@ -39,7 +39,8 @@ import math
 import numpy as np
 from numba import njit
 
-KINDS = {"fixed": 0, "prescribed": 1, "free": 2}
+from ..config.enums import SphereKind
+from .layout import sphere_list
 
 
 class Spheres:
@@ -52,15 +53,15 @@ class Spheres:
         n = len(self.x)
         self.v = np.zeros((n, 3)) if v is None else np.array(v, dtype=np.float64).reshape(n, 3)
         self.w = np.zeros((n, 3)) if w is None else np.array(w, dtype=np.float64).reshape(n, 3)
-        self.kind = (np.full(n, KINDS["free"], dtype=np.int8) if kind is None
-                     else np.array([KINDS[k] if isinstance(k, str) else k for k in kind], dtype=np.int8))
+        self.kind = (np.full(n, SphereKind.FREE, dtype=np.int8) if kind is None
+                     else np.array([SphereKind.parse(k) for k in kind], dtype=np.int8))
         self.density_ratio = float(density_ratio)
         self.g = np.asarray(gravity, dtype=np.float64)
         self.box = None if box is None else tuple(float(b) for b in box)
         self.z_periodic = bool(z_periodic)
-        self.free = self.kind == KINDS["free"]
+        self.free = self.kind == SphereKind.FREE
         self.obstacle = ~self.free  # what collisions and lubrication treat as immovable
-        self.moving = self.kind != KINDS["fixed"]
+        self.moving = self.kind != SphereKind.FIXED
         self.v[~self.moving] = 0.0
         self.w[~self.moving] = 0.0
         self.volume = 4.0 / 3.0 * math.pi * self.a**3
@@ -123,30 +124,6 @@ def _accelerate(v, w, v_last, w_last, free, F, T, g, dt, m_e, i_e, m_s, i_s):
             w[k, d] += (dt * T[k, d] + i_s * dw) / (i_e + i_s)
 
 
-def read_bed(path, a: float):
-    """Centres (lattice units) and kinds of a bed dataset's spheres (positions stored in radii;
-    fixed spheres stay fixed, the others are free), and the bed's attributes."""
-    import xarray as xr
-
-    with xr.open_dataset(path) as ds:
-        x = np.column_stack([ds.x.values, ds.y.values, ds.z.values]) * a
-        kinds = np.where(ds.fixed.values.astype(bool), KINDS["fixed"], KINDS["free"]).astype(np.int8)
-        attrs = dict(ds.attrs)
-    return x, kinds, attrs
-
-
-def sphere_list(scene: dict):
-    """(positions, velocities, angular velocities, kinds) of the scene's spheres."""
-    p = scene["particles"]
-    if p.get("bed"):
-        x, kinds, _ = read_bed(p["bed"]["path"], p["radius"])
-        z = np.zeros_like(x)
-        return x, z, z.copy(), kinds
-    sph = p["spheres"]
-    return ([s["position"] for s in sph], [s["velocity"] for s in sph], [s["angular_velocity"] for s in sph],
-            [s["kind"] for s in sph])
-
-
 def from_scene(scene: dict) -> Spheres:
     p = scene["particles"]
     d = scene["domain"]
@@ -155,88 +132,3 @@ def from_scene(scene: dict) -> Spheres:
                    z_periodic=scene["boundaries"]["z"] == "periodic")
 
 
-def expected_speed(scene: dict) -> tuple[float, str]:
-    """Largest sphere-surface speed a scene implies: prescribed |u| + a |w|, and for free spheres
-    under gravity the Stokes settling velocity (2/9)(rho_p/rho - 1) g a^2 / nu."""
-    p = scene.get("particles")
-    if not p:
-        return 0.0, "no spheres"
-    a = p["radius"]
-    best = (0.0, "spheres at rest")
-    for i, s in enumerate(p.get("spheres") or []):
-        if s["kind"] == "fixed":
-            continue
-        speed = float(np.linalg.norm(s["velocity"]) + a * np.linalg.norm(s["angular_velocity"]))
-        if speed > best[0]:
-            best = (speed, f"surface speed of particles.spheres[{i}]")
-    g = float(np.linalg.norm(p["gravity"]))
-    if g > 0 and (p.get("bed") or any(s["kind"] == "free" for s in p["spheres"])):
-        us = 2.0 / 9.0 * (p["density_ratio"] - 1.0) * g * a * a / scene["fluid"]["nu"]
-        if us > best[0]:
-            best = (us, "Stokes settling velocity of the free spheres")
-    return best
-
-
-def scene_problems(scene: dict) -> list[str]:
-    """What makes a scene's spheres impossible: overlaps with each other or with the walls,
-    centres outside the domain, too light free spheres, a missing calibration entry."""
-    p = scene.get("particles")
-    if not p:
-        return []
-    from .calibration import a_g_for_scene
-    from .errors import SceneError
-
-    problems = []
-    d = scene["domain"]
-    L = np.array([d["nx"], d["ny"], d["nz"]], dtype=float)
-    a = p["radius"]
-    walls = scene["boundaries"]["z"] == "walls"
-    if bool(p.get("bed")) == bool(p.get("spheres")):
-        return problems + ["'particles': give exactly one of 'spheres' (a list) and 'bed' (a bed dataset)"]
-    if p.get("bed"):
-        import os
-
-        path = p["bed"]["path"]
-        if not os.path.exists(path):
-            return problems + [f"'particles.bed.path' = {path!r}: no such file (make one with python -m solver bed -o {path})"]
-        x, kinds, attrs = read_bed(path, a)
-        for key, n, name in (("L_over_a", L[0], "nx"), ("W_over_a", L[1], "ny")):
-            if abs(float(attrs[key]) * a - n) > 1e-6:
-                problems.append(f"the bed is {attrs[key]:g} radii long in {name[1]} but 'domain.{name}' = {n:g} is not "
-                                f"{attrs[key]:g} x particles.radius = {float(attrs[key]) * a:g}")
-        kinds = ["free" if k == KINDS["free"] else "fixed" for k in kinds]
-    else:
-        x = np.array([s["position"] for s in p["spheres"]], dtype=float)
-        kinds = [s["kind"] for s in p["spheres"]]
-    for i, xi in enumerate(x):
-        # periodic directions take any coordinate; between walls the sphere must fit
-        if walls and not (a - 1e-9 <= xi[2] <= L[2] - a + 1e-9):
-            problems.append(f"'particles.spheres[{i}].position' z = {xi[2]:g} puts the sphere through a wall; "
-                            f"allowed: {a:g} <= z <= {L[2] - a:g} (radius {a:g}, nz = {L[2]:g})")
-    if 2 * a >= min(L[0], L[1]) or (not walls and 2 * a >= L[2]):
-        problems.append(f"'particles.radius' = {a:g} does not fit the periodic box (diameter must be below the box side)")
-    per = [0, 1] + ([] if walls else [2])
-    for i in range(len(x) - 1):
-        # one row of the distance matrix at a time: memory O(n), any periodicity
-        r = x[i + 1:] - x[i]
-        for dim in per:
-            r[:, dim] -= L[dim] * np.round(r[:, dim] / L[dim])
-        dist = np.sqrt((r**2).sum(axis=1))
-        k = int(np.argmin(dist))
-        if dist[k] < 2 * a * (1 - 1e-8):
-            problems.append(f"'particles.spheres[{i}]' and '[{i + 1 + k}]' overlap: centre distance "
-                            f"{dist[k]:.4g} < 2a = {2 * a:g}")
-            break
-    if p["collisions"]["enabled"] and "prescribed" in kinds:
-        problems.append("'particles.collisions.enabled' with prescribed spheres: collisions need free and fixed spheres only")
-    if p["collisions"]["enabled"] and not walls:
-        problems.append("'particles.collisions.enabled' needs 'boundaries.z' = walls")
-    if "free" in kinds and p["density_ratio"] <= scene["limits"]["density_ratio_min"]:
-        problems.append(f"'particles.density_ratio' = {p['density_ratio']:g} with free spheres; allowed: > "
-                        f"limits.density_ratio_min = {scene['limits']['density_ratio_min']:g} (explicit coupling "
-                        f"is unstable for lighter spheres)")
-    try:
-        a_g_for_scene(scene)
-    except SceneError as exc:
-        problems.extend(f"'particles.radius': {m}" for m in exc.problems)
-    return problems

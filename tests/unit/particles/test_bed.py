@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from solver.bed import generate, load_bed_config, monolayer, statistics
-from solver.collisions import min_gap
+from solver.particles.bed import generate, load_bed_config, monolayer, statistics
+from solver.particles.neighbours import min_gap
 from solver.errors import SceneError
 
 
@@ -61,7 +61,7 @@ def test_bed_volume_fraction_matches_the_paper(beds):
 
 def test_one_layer_more_or_less():
     cfg = load_bed_config(["extra_layers=1"])
-    from solver.bed import n_mobile
+    from solver.particles.bed import n_mobile
 
     assert n_mobile(cfg) == 286 and n_mobile(load_bed_config(["extra_layers=-1"])) == 198
     with pytest.raises(SceneError, match="extra_layers"):

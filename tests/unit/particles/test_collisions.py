@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from solver.collisions import advance, collide_pair, min_gap
+from solver.particles.advance import advance
+from solver.particles.collision_law import collide_pair
+from solver.particles.neighbours import min_gap
 
 A = 1.0
 
@@ -167,7 +169,7 @@ def test_inelastic_collapse_is_stopped_by_the_budget_without_the_remedy():
     on the order of simultaneous events). Without the remedy the step must stop with a clear
     error rather than loop; with it (v_elastic) the same step ends after a few hundred
     collisions (measured 259-409), with no overlap."""
-    from solver.collisions import CollisionBudgetError
+    from solver.particles.advance import CollisionBudgetError
 
     def column():
         x = np.array([[0.0, 0.0, 1.0 + 2.0 * k + 1e-12 * k] for k in range(6)])
@@ -195,7 +197,7 @@ def test_fixed_spheres_do_not_move_and_momentum_is_conserved_without_walls():
     w = np.zeros_like(v)
     p0 = v.sum(0)
     x[:, 2] += 20  # far from the bottom wall, no top wall: only pair collisions
-    n = sum(advance(x, v, w, fixed, A, 0.05, box, 1.0, 0.0, walls=(False, False)) for _ in range(200))
+    n = sum(advance(x, v, w, fixed, A, 0.05, box, 1.0, 0.0, 0.0, 10**6, walls=(False, False)) for _ in range(200))
     assert n > 100
     assert np.allclose(v.sum(0), p0, atol=1e-11)
     # a fixed sphere among mobile ones stays where it is
@@ -205,5 +207,5 @@ def test_fixed_spheres_do_not_move_and_momentum_is_conserved_without_walls():
     v2 = rng.normal(size=x2.shape) * ~fixed2[:, None]
     x_fixed = x2[fixed2].copy()
     for _ in range(200):
-        advance(x2, v2, np.zeros_like(v2), fixed2, A, 0.05, box, 1.0, 0.1, walls=(True, True))
+        advance(x2, v2, np.zeros_like(v2), fixed2, A, 0.05, box, 1.0, 0.1, 0.0, 10**6, walls=(True, True))
     assert np.array_equal(x2[fixed2], x_fixed) and np.all(v2[fixed2] == 0)

@@ -1,8 +1,11 @@
-"""Datasets: building xarray datasets with units and long names, and atomic netCDF writes."""
+"""Files written atomically (a reader, or a killed run, never sees a half-written one) and the
+provenance every dataset carries. This is the project's one atomic writer."""
 from __future__ import annotations
 
 import csv
+import json
 import os
+import pickle
 import subprocess
 import tempfile
 from pathlib import Path
@@ -10,9 +13,9 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__
+from .. import __version__
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 
 
 def git_revision() -> str:
@@ -31,19 +34,19 @@ def provenance() -> dict:
     return {"solver_version": __version__, "git_revision": git_revision()}
 
 
-def variable(dims, data, units: str, long_name: str) -> xr.Variable:
-    return xr.Variable(dims, np.asarray(data), attrs={"units": units, "long_name": long_name})
-
-
-def _atomic_write(path, write) -> Path:
-    """write(tmp) to a temporary file in the target directory, then os.replace it onto path, so a
-    reader (or a killed run) never sees a half-written file; the temporary is removed on failure."""
+def atomic_write(path, write, fsync: bool = False) -> Path:
+    """write(tmp) to a temporary file in the target directory, then os.replace it onto path; the
+    temporary is removed on failure. With fsync the data reach the disk before the rename (a
+    checkpoint must survive a crash of the machine, not only of the process)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     os.close(fd)
     try:
         write(tmp)
+        if fsync:
+            with open(tmp, "rb") as fh:
+                os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -52,11 +55,17 @@ def _atomic_write(path, write) -> Path:
     return path
 
 
+def stale_temporaries(path) -> list[Path]:
+    """Temporaries of `atomic_write` onto path that a killed writer left behind."""
+    path = Path(path)
+    return sorted(path.parent.glob(f".{path.name}.*.tmp"))
+
+
 def write_netcdf(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     """Write compressed netCDF4 atomically."""
     enc = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
            if np.issubdtype(ds[name].dtype, np.number)}
-    return _atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=enc))
+    return atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4", format="NETCDF4", encoding=enc))
 
 
 def write_csv(rows: list[dict], path: str | os.PathLike) -> Path:
@@ -67,4 +76,21 @@ def write_csv(rows: list[dict], path: str | os.PathLike) -> Path:
             w.writeheader()
             w.writerows(rows)
 
-    return _atomic_write(path, write)
+    return atomic_write(path, write)
+
+
+def write_text(text: str, path: str | os.PathLike) -> Path:
+    return atomic_write(path, lambda tmp: Path(tmp).write_text(text))
+
+
+def write_json(data, path: str | os.PathLike) -> Path:
+    return write_text(json.dumps(data, indent=1), path)
+
+
+def write_pickle(obj, path: str | os.PathLike) -> Path:
+    """A pickle, synced to disk before it replaces the old file (checkpoints)."""
+    def write(tmp):
+        with open(tmp, "wb") as fh:
+            pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
+
+    return atomic_write(path, write, fsync=True)

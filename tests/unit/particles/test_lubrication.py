@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from solver.collisions import build_neighbours
-from solver.lubrication import apply, coefficient
+from solver.particles.neighbours import build_neighbours
+from solver.particles.lubrication import apply, coefficient
 
 A, RHO, NU, DELTA, EPS = 1.0, 1.0, 0.1, 0.2, 2e-4
 C0 = 1.5 * math.pi * RHO * NU * A**2

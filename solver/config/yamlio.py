@@ -1,0 +1,36 @@
+"""Reading and writing YAML the way every config file of the project is read."""
+from __future__ import annotations
+
+import re
+
+import yaml
+
+
+class _Loader(yaml.SafeLoader):
+    """YAML loader that reads 1e-5 as a number (YAML 1.2), where PyYAML's 1.1 rules need 1.0e-5."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                |\.[0-9_]+(?:[eE][-+][0-9]+)?
+                |[-+]?\.(?:inf|Inf|INF)
+                |\.(?:nan|NaN|NAN))$""", re.X),
+    list("-+0123456789."))
+
+YAMLError = yaml.YAMLError
+
+
+def read_yaml(text_or_stream):
+    return yaml.load(text_or_stream, Loader=_Loader)
+
+
+def read_yaml_file(path):
+    with open(path) as fh:
+        return read_yaml(fh)
+
+
+def dump_yaml(data: dict) -> str:
+    """Block-style YAML in the order of the keys (how scenes are stored in datasets)."""
+    return yaml.safe_dump(data, sort_keys=False)

@@ -1,0 +1,100 @@
+"""The derived physics of a sheared-bed dataset that both the run's summary and analysis use,
+computed here once (paper Secs. II and IV).
+
+- Bed height: "the average z-coordinate of the 44 highest spheres" (Fig. 5 caption); the count
+  is the scene's diagnostics.n_top.
+- Overall shear rate gamma0: the slope of the time-averaged interstitial liquid velocity
+  profile over its linear part above the bed (Sec. II: the shear rate the bed sees, not the
+  nominal one), fitted by least squares from diagnostics.fit_above_bed radii above the bed's top
+  (bed height + a) to diagnostics.fit_below_top radii below the top wall.
+- Re = gamma0 a^2 / nu and theta = rho nu gamma0 / (g (rho_p - rho) 2a) (Sec. II).
+- k* = |u_p|^2 / 2 / (a gamma0)^2, the kinetic energy per unit mass of the spheres in units of
+  (a gamma0)^2 (Fig. 5 caption), from the recorded mean over the mobile spheres (kp_mean).
+
+Everything is read from the dataset: its variables, and the scene stored in its attributes.
+"""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+import yaml
+
+
+def scene_of(ds: xr.Dataset) -> dict:
+    """The complete (validated, defaults filled) scene the dataset was made with."""
+    return yaml.safe_load(ds.attrs["scene"])
+
+
+def top_heights(z: np.ndarray, n_top: int) -> np.ndarray:
+    """Centre heights of the n_top highest spheres, highest first; their mean is the bed height."""
+    return np.sort(np.asarray(z))[::-1][:n_top]
+
+
+def top_spheres(z: np.ndarray, n_top: int) -> np.ndarray:
+    """Indices of the n_top highest sphere centres."""
+    return np.argsort(np.asarray(z))[::-1][:n_top]
+
+
+def averaging_window(ds: xr.Dataset) -> xr.DataArray:
+    """Boolean mask over time: the samples from diagnostics.average_from on (the last sample
+    alone when the run ended before it)."""
+    win = ds.time >= scene_of(ds)["diagnostics"]["average_from"]
+    if int(win.sum()) == 0:
+        win = ds.time >= ds.time[-1]
+    return win
+
+
+def fit_slope(z, u, z_lo, z_hi) -> float:
+    """Least-squares slope du/dz over z_lo <= z <= z_hi (finite values only)."""
+    z = np.asarray(z, dtype=float)
+    u = np.asarray(u, dtype=float)
+    sel = (z >= z_lo) & (z <= z_hi) & np.isfinite(u)
+    if sel.sum() < 3:
+        raise ValueError(f"fewer than 3 profile points between z = {z_lo:g} and {z_hi:g} for the shear-rate fit")
+    return float(np.polyfit(z[sel], u[sel], 1)[0])
+
+
+def shear_fit_range(ds: xr.Dataset, win=None) -> tuple[float, float]:
+    """z range of the gamma0 fit (module docstring), from the bed height averaged over win."""
+    win = averaging_window(ds) if win is None else win
+    dg = scene_of(ds)["diagnostics"]
+    a = float(ds.attrs["a"])
+    h = float(ds.bed_height.where(win, drop=True).mean())
+    return h + a + dg["fit_above_bed"] * a, float(ds.attrs["H"]) - dg["fit_below_top"] * a
+
+
+def shear_numbers(ds: xr.Dataset, win=None) -> dict:
+    """gamma0 of the time-averaged interstitial profile over win (default: the averaging window),
+    and the Re and theta it gives; gamma0 is NaN when the fit range holds too few points."""
+    win = averaging_window(ds) if win is None else win
+    a, nu = float(ds.attrs["a"]), float(ds.attrs["nu"])
+    z_lo, z_hi = shear_fit_range(ds, win)
+    ux = ds.ux_interstitial.where(win, drop=True).mean("time").values
+    try:
+        g0 = fit_slope(ds.z.values, ux, z_lo, z_hi)
+    except ValueError:
+        g0 = float("nan")
+    p = scene_of(ds)["particles"]
+    g = float(np.linalg.norm(p["gravity"]))
+    theta = nu * g0 / (g * (float(p["density_ratio"]) - 1) * 2 * a) if g > 0 else float("nan")
+    return {"gamma0": g0, "Re": g0 * a * a / nu, "theta": theta, "fit_z": (z_lo, z_hi)}
+
+
+def shear_rate_series(ds: xr.Dataset, z_lo: float, z_hi: float) -> np.ndarray:
+    """The shear rate fitted to each sample's interstitial profile over [z_lo, z_hi] (NaN where
+    the range holds too few points)."""
+    out = []
+    for prof in ds.ux_interstitial.values:
+        try:
+            out.append(fit_slope(ds.z.values, prof, z_lo, z_hi))
+        except ValueError:
+            out.append(float("nan"))
+    return np.array(out)
+
+
+def k_star(ds: xr.Dataset, gamma0: float) -> np.ndarray:
+    """<k_p*>(t) = kp_mean / (a gamma0)^2; NaN (not infinite) when no shear rate was measurable."""
+    a = float(ds.attrs["a"])
+    if not gamma0 > 0:
+        return np.full(ds.sizes["time"], np.nan)
+    return ds.kp_mean.values / (a * gamma0) ** 2

@@ -1,0 +1,81 @@
+"""The run loop of a scene: initial condition, steps (solver/coupling/stepper.py), stability guard,
+sampling (solver/run/recorder.py), checkpoints (solver/run/checkpoint.py) and the dataset
+(solver/run/dataset.py).
+
+The run stops with InstabilityError (step and cause, plus the dataset recorded so far) as soon
+as a stability check finds a non-finite or too fast cell. With a checkpoint path, the complete
+state (populations, spheres, everything recorded) is written atomically every
+checkpoint.interval steps; a run started with the same scene and path resumes from it and
+produces the same dataset, bit for bit, as an uninterrupted run.
+"""
+from __future__ import annotations
+
+import time
+
+import xarray as xr
+from tqdm.auto import tqdm
+
+from ..coupling.stepper import Stepper
+from ..errors import InstabilityError
+from ..scene import scene_info
+from . import checkpoint as ckpt
+from .dataset import finish
+from .recorder import Recorder
+
+
+def _bar_postfix(step, gamma):
+    return {"t*gamma": f"{step.time * gamma:.2f}"} if gamma else {}
+
+
+def run_scene(scene: dict, progress: bool = True, checkpoint_path=None) -> xr.Dataset:
+    """Run a validated scene (solver/scene.py) and return its dataset. With checkpoint_path and
+    checkpoint.interval > 0, checkpoint and resume (module docstring)."""
+    info = scene_info(scene)
+    step = Stepper(scene)
+    fl = step.fluid
+    steps = scene["run"]["steps"]
+    every = scene["output"]["interval"]
+    check = scene["limits"]["check_interval"]
+    abort = scene["limits"]["mach_abort"]
+    snap = scene["diagnostics"]["snapshot_interval"]
+    cp_every = scene["checkpoint"]["interval"] if checkpoint_path else 0
+    gamma = scene["run"]["shear_rate_nominal"]
+    rec = Recorder(step, scene)
+    wall_before = 0.0
+    resumed = ckpt.load(checkpoint_path, scene, step, rec) if cp_every else None
+    if resumed is None:
+        rec.sample()
+        if snap:
+            rec.snapshot()
+    else:
+        wall_before = resumed
+    t0 = time.perf_counter()
+    status = "complete"
+    bar = tqdm(total=steps, initial=fl.time, desc=scene["name"], unit="step", disable=not progress, leave=False)
+    try:
+        while fl.time < steps:
+            t = fl.time
+            n = min(every - t % every, check - t % check, steps - t)
+            if snap:
+                n = min(n, snap - t % snap)
+            if cp_every:
+                n = min(n, cp_every - t % cp_every)
+            step(n, residual=(t + n) % every == 0 or t + n == steps)
+            bar.update(n)
+            if progress and gamma:
+                bar.set_postfix(_bar_postfix(step, gamma), refresh=False)
+            if fl.time % check == 0 or fl.time == steps:
+                fl.check_stability(abort)
+            if fl.time % every == 0 or fl.time == steps:
+                rec.sample()
+            if snap and fl.time % snap == 0:
+                rec.snapshot()
+            if cp_every and fl.time % cp_every == 0 and fl.time < steps:
+                ckpt.save(checkpoint_path, scene, step, rec, wall_before + time.perf_counter() - t0)
+    except InstabilityError as exc:
+        status = f"unstable at step {exc.step}: {exc.cause}"
+        exc.partial = finish(scene, info, step, rec, wall_before + time.perf_counter() - t0, status)
+        raise
+    finally:
+        bar.close()
+    return finish(scene, info, step, rec, wall_before + time.perf_counter() - t0, status)
