@@ -1,4 +1,4 @@
-# Hydrodynamic radius a for input radius a_g (solver/calibration.py); made by the
+# Hydrodynamic radius a for input radius a_g (solver/calibration/); made by the
 # command stored with each entry. Lattice units.
 entries:
 - kernel: roma3

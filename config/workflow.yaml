@@ -2,3 +2,4 @@
 # Override on the command line: snakemake figures --config profile=paper
 profile: quick        # a profile of config/profiles.yaml
 threads: 2            # threads per simulation
+results: results      # output root

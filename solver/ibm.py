@@ -108,7 +108,7 @@ class SphereBoundary:
         surface velocity: the force (torque) on a sphere in fluid at rest moving at unit
         velocity (angular velocity) is -m_s (-I_s). The forcing drives the fluid near the
         surface to the new surface velocity within one step, so the next step's force carries
-        the reaction -m_s du_p; solver/particles.py treats that part implicitly (virtual mass).
+        the reaction -m_s du_p; solver/particles/spheres.py treats that part implicitly (virtual mass).
         Computed once, on one sphere in a periodic box at rest, with this boundary's points,
         kernel and iterations."""
         n = int(math.ceil(2 * self.a_g + 2 * self.m + 4))

@@ -4,21 +4,20 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import yaml
+from matplotlib.patches import Circle, Rectangle
 
 from .common import save, plt as _plt
 
 NUMBER = 1
 CASES = []
+CONFIG = ["config/profiles.yaml"]  # what the script reads itself (the Snakefile declares it)
 CAPTION = 'Flow geometry and coordinate system: spheres on the flat bottom wall, sheared by the upper wall moving in x.'
 
 
 def make(paths: dict, prefix) -> None:
     plt = _plt()
-
-    import yaml
-    from matplotlib.patches import Circle, Rectangle
-    root = Path(__file__).resolve().parents[2] / "config"
-    prof = yaml.safe_load((root / "profiles.yaml").read_text())["profiles"]["paper"]
+    prof = yaml.safe_load((Path(__file__).resolve().parents[2] / CONFIG[0]).read_text())["profiles"]["paper"]
     L, H = prof["L_over_a"], prof["H_over_a"]
     fig, ax = plt.subplots(figsize=(5.5, 4.0))
     ax.add_patch(Rectangle((0, 0), L, H, fill=False, lw=1))

@@ -193,7 +193,7 @@ properties:
         type: object
         additionalProperties: false
         default: {enabled: false}
-        description: event-driven hard-sphere collisions between free spheres, fixed spheres and walls (solver/collisions.py)
+        description: event-driven hard-sphere collisions between free spheres, fixed spheres and walls (solver/particles/advance.py)
         properties:
           enabled: {type: boolean, default: false}
           restitution: {type: number, minimum: 0, maximum: 1, default: 1.0, description: normal restitution e}
@@ -208,7 +208,7 @@ properties:
         type: object
         additionalProperties: false
         default: {enabled: false}
-        description: radial Nguyen-Ladd lubrication (paper Eq. (5); solver/lubrication.py)
+        description: radial Nguyen-Ladd lubrication (paper Eq. (5); solver/particles/lubrication.py)
         properties:
           enabled: {type: boolean, default: false}
           delta: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: cutoff gap, in radii}

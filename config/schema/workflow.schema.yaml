@@ -5,19 +5,16 @@ additionalProperties: false
 properties:
   profile:
     type: string
-    enum: [smoke, quick, paper]
-    default: quick
-    description: fidelity profile of config/profiles.yaml
+    description: fidelity profile, a name of config/profiles.yaml (the Snakefile refuses any other)
   threads:
     type: integer
     minimum: 1
-    default: 2
+    description: threads per simulation
   results:
     type: string
-    default: results
     description: output root directory
   cases:
     type: array
     items: {type: string}
     description: restrict the run to these cases (default every case the figures need)
-required: [profile]
+required: [profile, threads, results]

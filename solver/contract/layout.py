@@ -50,7 +50,8 @@ def problems(ds: xr.Dataset, kind: str = "run") -> list[str]:
         if s is None:
             out.append(f"{name!r} is not in the contract")
             continue
-        present.update(_groups(s))
+        if name in c["variables"]:
+            present.update(_groups(s))  # a coordinate shared by groups does not make them present
         v = ds[name]
         if list(v.dims) != list(s["dims"]):
             out.append(f"{name!r} has dims {list(v.dims)}, the contract says {s['dims']}")
@@ -59,7 +60,7 @@ def problems(ds: xr.Dataset, kind: str = "run") -> list[str]:
                 out.append(f"{name!r} has {key} {v.attrs.get(key)!r}, the contract says {s[key]!r}")
     for name, s in specs.items():
         # a coordinate shared by several groups is required by each of them
-        if name not in ds.variables and any(g in present for g in _groups(s)) and name not in c["coordinates"]:
+        if name not in ds.variables and any(g in present for g in _groups(s)):
             out.append(f"{name!r} is missing (group {s['group']} is present)")
     for group, attrs in c.get("attributes", {}).items():
         if group in present:

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import cpu
+from .codegen import stream_collide_kernel
+
 
 class CpuBackend:
     """numba kernels on host arrays (solver/kernels/cpu.py and the generated stream-collide)."""
@@ -14,24 +17,16 @@ class CpuBackend:
         return np.empty(shape, dtype=dtype)
 
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):
-        from .codegen import stream_collide_kernel
-
         return stream_collide_kernel(shape, force, dtype, omega_p, omega_m)
 
     def moments(self, *args):
-        from .cpu import moments
-
-        return moments(*args)
+        return cpu.moments(*args)
 
     def equilibrium(self, *args):
-        from .cpu import equilibrium
-
-        return equilibrium(*args)
+        return cpu.equilibrium(*args)
 
     def stability(self, *args):
-        from .cpu import stability
-
-        return stability(*args)
+        return cpu.stability(*args)
 
 
 BACKENDS = {"cpu": CpuBackend}

@@ -1,4 +1,4 @@
-"""Free spheres coupled to the fluid (solver/particles.py, solver/step.py): rotation in shear,
+"""Free spheres coupled to the fluid (solver/particles/spheres.py, solver/coupling/): rotation in shear,
 settling in a periodic array, and the virtual-mass treatment of the forcing's reaction."""
 import math
 
@@ -15,7 +15,7 @@ FORCINGS = pytest.mark.parametrize("forcing", [(), ("particles.ibm.iterations=1"
 
 @FORCINGS
 def test_free_sphere_rotates_at_half_the_shear_rate(forcing):
-    """A torque-free sphere in simple shear rotates at gamma / 2 (validation.md, Stokes flow).
+    """A torque-free sphere in simple shear rotates at gamma / 2 (Stokes flow: Jeffery 1922 for a sphere).
     Scene sphere_shear: a = 4 midway between walls H = 10a apart moving at -+U; the tolerance 2%
     is the issue's; the expected deficit from the walls and the periodic images 10a away is well
     under 1% (measured: omega_y = 0.9965 gamma / 2 after 1500 steps = 9.4 a^2/nu, with either

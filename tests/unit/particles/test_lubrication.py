@@ -52,7 +52,7 @@ def test_implicit_update_of_one_pair(fixed_j):
         if not fixed_j:
             assert np.allclose(v.sum(0), p0, atol=1e-16)
         if gap == EPS:
-            assert k * dt > 2  # the stiff regime of validation.md
+            assert k * dt > 2  # the stiff regime: an explicit update would overshoot
 
 
 def test_constant_force_approach_follows_the_lubrication_law():

@@ -1,4 +1,4 @@
-"""Sphere kinds and the Newton-Euler update (solver/particles.py)."""
+"""Sphere kinds and the Newton-Euler update (solver/particles/spheres.py)."""
 import numpy as np
 import pytest
 

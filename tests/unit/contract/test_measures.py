@@ -1,0 +1,50 @@
+"""solver/contract/measures.py on datasets whose answers are known: a linear interstitial profile
+above the bed gives its slope as gamma0 exactly (least squares on exact data), Re and theta are
+the paper's definitions of it (Sec. II), and k* is undefined, not infinite, without shear."""
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from solver.contract import measures
+
+A, NU, NZ, G, RR = 3.0, 0.1, 60, 2e-5, 4.0
+
+
+def _ds(gamma, average_from=100):
+    z = np.arange(NZ) + 0.5
+    t = np.array([0, 100, 200])
+    h = 20.0  # bed height (centre of the top spheres): the fit starts at h + a + 2a = 29
+    ux = np.where(z > 29, gamma * (z - 10), 1e-3 * np.sin(z))  # inside the bed: anything
+    scene = {"particles": {"gravity": [0, 0, -G], "density_ratio": RR},
+             "diagnostics": {"average_from": average_from, "n_top": 2, "fit_above_bed": 2.0, "fit_below_top": 1.0}}
+    return xr.Dataset({"ux_interstitial": (("time", "z"), np.tile(ux, (3, 1))),
+                       "bed_height": (("time",), np.full(3, h)),
+                       "kp_mean": (("time",), np.array([0.0, 2e-8, 4e-8]))},
+                      coords={"time": t, "z": z},
+                      attrs={"a": A, "nu": NU, "H": float(NZ), "scene": yaml.safe_dump(scene)})
+
+
+def test_gamma0_re_and_theta_of_a_linear_profile():
+    s = measures.shear_numbers(_ds(1.5e-3))
+    assert s["fit_z"] == (20.0 + A + 2 * A, NZ - A)
+    assert s["gamma0"] == pytest.approx(1.5e-3, rel=1e-10)
+    assert s["Re"] == pytest.approx(1.5e-3 * A**2 / NU, rel=1e-10)
+    assert s["theta"] == pytest.approx(NU * 1.5e-3 / (G * (RR - 1) * 2 * A), rel=1e-10)
+
+
+def test_window_and_k_star():
+    ds = _ds(1e-3, average_from=150)
+    assert list(measures.averaging_window(ds).values) == [False, False, True]
+    late = _ds(1e-3, average_from=10**6)  # a run shorter than its averaging start: the last sample
+    assert list(measures.averaging_window(late).values) == [False, False, True]
+    assert measures.k_star(ds, 1e-3) == pytest.approx([0.0, 2e-8 / (A * 1e-3) ** 2, 4e-8 / (A * 1e-3) ** 2])
+    assert np.isnan(measures.k_star(ds, 0.0)).all() and np.isnan(measures.k_star(ds, float("nan"))).all()
+
+
+def test_no_fit_range_gives_nan_and_bed_height_tops():
+    ds = _ds(1e-3)
+    ds["bed_height"][:] = NZ  # the bed fills the channel: no point above it
+    assert np.isnan(measures.shear_numbers(ds)["gamma0"])
+    z = np.array([1.0, 5.0, 3.0, 4.0])
+    assert list(measures.top_heights(z, 2)) == [5.0, 4.0] and list(measures.top_spheres(z, 2)) == [1, 3]

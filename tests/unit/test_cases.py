@@ -1,0 +1,52 @@
+"""solver/cases.py: a case at a profile is the scene the paper's definitions imply (Sec. II):
+Re = gamma a^2 / nu, theta = rho nu gamma / (g (rho_p - rho) 2a), the free liquid layer above
+the bed sheared at the nominal rate, one layer more or less moving the top wall."""
+import pytest
+
+from solver.cases import LAYER_THICKNESS, case_scene, get, load_cases, load_profiles
+from solver.errors import SceneError
+
+
+def _scene(case, profile="quick", h=9.0):
+    return case_scene(case, profile, "bed.nc", h)
+
+
+def test_the_scene_reproduces_the_target_numbers_at_the_nominal_shear_rate():
+    cases, prof = load_cases(), load_profiles()["quick"]
+    for name in ("A", "C", "S_Re0p12_rr3_th0p2", "R_th0p1_Re0p6"):
+        c, s = cases[name], _scene(name)
+        a, nu = prof["a"], prof["nu"]
+        gamma = s["run"]["shear_rate_nominal"]
+        assert gamma * a * a / nu == pytest.approx(c["Re"])
+        g = -s["particles"]["gravity"][2]
+        assert nu * gamma / (g * (s["particles"]["density_ratio"] - 1) * 2 * a) == pytest.approx(c["theta"])
+        # top wall: u0 = gamma (H - h_top), h_top = (bed height + 1) a
+        H = s["domain"]["nz"]
+        assert s["walls"]["top"]["velocity"][0] == pytest.approx(gamma * (H - 10.0 * a))
+        assert s["run"]["steps"] >= prof["run"] / gamma and s["run"]["steps"] % s["output"]["interval"] == 0
+
+
+def test_layers_move_the_top_wall_and_the_physics_keys_reach_the_scene():
+    base, plus, minus = _scene("B"), _scene("B_plus"), _scene("B_minus")
+    a = load_profiles()["quick"]["a"]
+    assert plus["domain"]["nz"] - base["domain"]["nz"] == round((20 + LAYER_THICKNESS) * a) - round(20 * a)
+    assert minus["domain"]["nz"] < base["domain"]["nz"]
+    c0 = _scene("C_mu0")["particles"]
+    assert c0["collisions"]["friction"] == 0.0 and c0["lubrication"]["enabled"]
+    assert _scene("C_nlub")["particles"]["lubrication"]["enabled"] is False
+    assert _scene("C_rlub")["particles"]["lubrication"]["eps"] == 2e-3
+
+
+def test_same_as_and_unknown_names():
+    cases = load_cases()
+    assert cases["S_Re0p12_rr4_th0p2"]["theta"] == cases["B"]["theta"] and cases["S_Re0p12_rr4_th0p2"]["same_as"] == "B"
+    with pytest.raises(SceneError, match="unknown case 'Z'; allowed: A, B"):
+        get("Z", cases, "case")
+    with pytest.raises(SceneError, match="unknown profile"):
+        _scene("A", profile="fast")
+
+
+def test_the_profile_sets_only_the_scene_keys_it_names():
+    s = _scene("B", "paper")
+    assert s["particles"]["ibm"] == load_profiles()["paper"]["ibm"]
+    assert s["fluid"]["dtype"] == "float64" and s["limits"] == {"mach_max": load_profiles()["paper"]["mach_max"]}
