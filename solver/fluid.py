@@ -21,13 +21,19 @@ from .kernels import get_backend
 
 class Fluid:
     def __init__(self, shape, nu, collision=None, magic=None, dtype=None,
-                 z_periodic=False, wall_velocity_bottom=(0.0, 0.0), wall_velocity_top=(0.0, 0.0),
-                 body_force=(0.0, 0.0, 0.0), force_field=False, backend="cpu"):
-        """A D3Q19 fluid on shape = (nx, ny, nz); collision, magic and dtype left out take the
-        scene schema's defaults (fluid.collision, fluid.magic, fluid.dtype)."""
-        collision = default_of("fluid.collision") if collision is None else collision
-        magic = default_of("fluid.magic") if magic is None else magic
-        dtype = default_of("fluid.dtype") if dtype is None else dtype
+                 z_periodic=False, wall_velocity_bottom=None, wall_velocity_top=None,
+                 body_force=None, force_field=False, backend="cpu"):
+        """A D3Q19 fluid on shape = (nx, ny, nz); what is left out takes the scene schema's
+        default (fluid.collision, fluid.magic, fluid.dtype, walls.*.velocity, body_force)."""
+        def given(value, key):
+            return default_of(key) if value is None else value
+
+        collision = given(collision, "fluid.collision")
+        magic = given(magic, "fluid.magic")
+        dtype = given(dtype, "fluid.dtype")
+        wall_velocity_bottom = given(wall_velocity_bottom, "walls.bottom.velocity")
+        wall_velocity_top = given(wall_velocity_top, "walls.top.velocity")
+        body_force = given(body_force, "body_force")
         self.nx, self.ny, self.nz = (int(n) for n in shape)
         self.shape = (self.nx, self.ny, self.nz)
         self.nu = float(nu)

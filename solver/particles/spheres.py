@@ -40,13 +40,14 @@ import numpy as np
 from numba import njit
 
 from ..config.enums import SphereKind
+from ..config.schema import default_of
 from .layout import sphere_list
 
 
 class Spheres:
     """Positions, velocities and kinds of equal spheres (arrays (n, 3); lattice units)."""
 
-    def __init__(self, a, x, v=None, w=None, kind=None, density_ratio=4.0, gravity=(0.0, 0.0, 0.0),
+    def __init__(self, a, x, v=None, w=None, kind=None, density_ratio=None, gravity=(0.0, 0.0, 0.0),
                  box=None, z_periodic=False):
         self.a = float(a)
         self.x = np.array(x, dtype=np.float64).reshape(-1, 3)
@@ -55,7 +56,8 @@ class Spheres:
         self.w = np.zeros((n, 3)) if w is None else np.array(w, dtype=np.float64).reshape(n, 3)
         self.kind = (np.full(n, SphereKind.FREE, dtype=np.int8) if kind is None
                      else np.array([SphereKind.parse(k) for k in kind], dtype=np.int8))
-        self.density_ratio = float(density_ratio)
+        # left out: the scene schema's particles.density_ratio
+        self.density_ratio = float(default_of("particles.density_ratio") if density_ratio is None else density_ratio)
         self.g = np.asarray(gravity, dtype=np.float64)
         self.box = None if box is None else tuple(float(b) for b in box)
         self.z_periodic = bool(z_periodic)
