@@ -29,6 +29,7 @@ except SceneError as exc:
 PROFILE = config["profile"]
 R = config["results"]  # output root
 THREADS = config["threads"]
+BACKEND = f"--backend {config['backend']}" if config.get("backend") else ""  # the scenes' run.backend
 CASES = load_cases()
 if config.get("cases"):
     # a subset: the figures whose cases it holds, and their numbers
@@ -112,7 +113,7 @@ rule scene:
         R + "/logs/scene_{scene}.log",
     threads: THREADS
     shell:
-        "python -m solver run {input.scene} -o {output} --no-progress > {log} 2>&1"
+        "python -m solver run {input.scene} -o {output} --no-progress " + BACKEND + " > {log} 2>&1"
 
 
 rule bed:
@@ -144,7 +145,7 @@ rule case:
     threads: THREADS
     shell:
         "python -m solver case {wildcards.case} --profile {wildcards.profile} --bed {input.bed} "
-        "-o {output} --no-progress > {log} 2>&1"
+        "-o {output} --no-progress " + BACKEND + " > {log} 2>&1"
 
 
 rule analyse:

@@ -5,4 +5,5 @@ chapters:
   - file: ibm
   - file: particles
   - file: coupled
+  - file: backends
   - file: results

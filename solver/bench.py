@@ -1,4 +1,9 @@
-"""`python -m solver bench`: memory bandwidth and fluid MLUPS measured in one run.
+"""`python -m solver bench [--backend cpu|cuda]`: memory bandwidth and fluid MLUPS measured in one
+run, on the backend that runs the fluid (solver/backends/), then the parts of the coupled step.
+
+On the cuda backend the bandwidth is a device-to-device copy kernel (solver/backends/cuda/
+memory.py, 16 bytes per element as STREAM counts), the roofline basis for the GPU's fluid kernel;
+every timing ends with a device synchronisation. The CPU measures follow.
 
 Bandwidth is a STREAM 'copy' (b = a, counted as STREAM counts it: 16 bytes read plus written
 per element) over two arrays of 1 GiB each, far larger than any cache, best of several repeats,
@@ -25,6 +30,7 @@ import numba
 import numpy as np
 import xarray as xr
 
+from .backends import get_backend
 from .calibration.table import a_g_for
 from .cases import case_scene, get, load_profiles
 from .config.schema import default_of
@@ -33,7 +39,7 @@ from .contract.files import write_netcdf
 from .coupling.stepper import Stepper
 from .fluid import Fluid
 from .ibm import SphereBoundary
-from .kernels.cpu import stream_copy, stream_copy_cached
+from .backends.cpu.memory import stream_copy, stream_copy_cached
 from .lattice import BYTES_PER_CELL
 from .particles.advance import advance
 from .particles.bed import generate, load_bed_config
@@ -67,32 +73,56 @@ def stream_bandwidth(nbytes: int = 2**30, repeats: int = 6, nontemporal: bool = 
     return 16 * n / best / 1e9
 
 
-def fluid_mlups(dtype: str, shape, steps: int = 40, warmup: int = 4) -> float:
+def device_bandwidth(B, nbytes: int = 2**30, repeats: int = 6) -> float:
+    """Copy bandwidth of the cuda backend's device memory (GB/s, read + write)."""
+    n = nbytes // 8
+    a = B.to_device(np.ones(n))
+    b = B.empty(n)
+    kern = B.memory.copy[(n + 255) // 256, 256]
+    kern(a, b)
+    B.synchronize()
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        kern(a, b)
+        B.synchronize()
+        best = min(best, time.perf_counter() - t)
+    return 16 * n / best / 1e9
+
+
+def fluid_mlups(dtype: str, shape, backend: str, steps: int = 40, warmup: int = 4) -> float:
     """Fluid step (TRT, walls with a moving top wall, no forcing: the paper's fluid-only grid)."""
-    fl = Fluid(shape, nu=0.1, dtype=dtype, wall_velocity_top=(0.05, 0.0))
+    fl = Fluid(shape, nu=0.1, dtype=dtype, wall_velocity_top=(0.05, 0.0), backend=backend)
     fl.step(warmup)  # compiles, and touches every page of both lattices
+    fl.backend.synchronize()
     best = float("inf")
     for _ in range(3):
         t = time.perf_counter()
         fl.step(steps // 3 + 1)
+        fl.backend.synchronize()
         best = min(best, (time.perf_counter() - t) / (steps // 3 + 1))
     return fl.nx * fl.ny * fl.nz / best / 1e6
 
 
-def run(particles: bool = True) -> dict:
+def run(backend: str, particles: bool = True) -> dict:
     ps = paper_settings()
     shape = ps["grid"]
-    bw = stream_bandwidth()
-    bw_nt = stream_bandwidth(nontemporal=True)
-    res = {"bandwidth_GBps": bw, "bandwidth_nt_GBps": bw_nt, "grid": list(shape),
-           "threads": numba.get_num_threads(), "machine": platform.processor() or platform.machine()}
+    B = get_backend(backend)
+    if backend == "cpu":
+        bw, bw_nt = stream_bandwidth(), stream_bandwidth(nontemporal=True)
+    else:
+        bw, bw_nt = device_bandwidth(B), None
+    res = {"backend": backend, "device": B.describe(), "bandwidth_GBps": bw, "bandwidth_nt_GBps": bw_nt,
+           "grid": list(shape), "threads": numba.get_num_threads(),
+           "machine": platform.processor() or platform.machine()}
     for dt in ("float64", "float32"):
-        m = fluid_mlups(dt, shape)
+        m = fluid_mlups(dt, shape, backend=backend)
         roof = bw * 1e9 / BYTES_PER_CELL[dt] / 1e6
         res[f"mlups_{dt}"] = m
         res[f"roofline_mlups_{dt}"] = roof
         res[f"roofline_fraction_{dt}"] = m / roof
-        res[f"roofline_fraction_nt_{dt}"] = m / (bw_nt * 1e9 / BYTES_PER_CELL[dt] / 1e6)
+        if bw_nt:
+            res[f"roofline_fraction_nt_{dt}"] = m / (bw_nt * 1e9 / BYTES_PER_CELL[dt] / 1e6)
     if particles:
         with tempfile.TemporaryDirectory() as tmp:
             bed_path = Path(tmp) / "bed.nc"
@@ -101,10 +131,10 @@ def run(particles: bool = True) -> dict:
             res.update(pu)
             fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
             res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
-            ib = ibm_step(bed_path, ps)
+            ib = ibm_step(bed_path, ps, backend=backend)
             res.update(ib)
             res["ibm_over_fluid_step"] = ib["ibm_step_s"] / fluid_step_s
-            bs = bed_step(bed_path)
+            bs = bed_step(bed_path, backend=backend)
             res.update(bs)
             res["bed_step_over_fluid_mlups"] = bs["bed_step_mlups"] / res["mlups_float64"]
             # the issue's measure: the whole particle update of the coupled step (286 spheres:
@@ -114,13 +144,18 @@ def run(particles: bool = True) -> dict:
 
 
 def format_table(res: dict) -> str:
-    lines = [f"grid {res['grid'][0]} x {res['grid'][1]} x {res['grid'][2]}, {res['threads']} threads",
-             f"memory bandwidth, STREAM copy, ordinary stores:    {res['bandwidth_GBps']:6.1f} GB/s (roofline basis)",
-             f"memory bandwidth, STREAM copy, non-temporal stores: {res['bandwidth_nt_GBps']:6.1f} GB/s"]
+    lines = [f"backend {res['device']}; grid {res['grid'][0]} x {res['grid'][1]} x {res['grid'][2]}, "
+             f"{res['threads']} host threads"]
+    if res["bandwidth_nt_GBps"]:
+        lines += [f"memory bandwidth, STREAM copy, ordinary stores:    {res['bandwidth_GBps']:6.1f} GB/s (roofline basis)",
+                  f"memory bandwidth, STREAM copy, non-temporal stores: {res['bandwidth_nt_GBps']:6.1f} GB/s"]
+    else:
+        lines.append(f"device memory bandwidth, copy kernel: {res['bandwidth_GBps']:8.1f} GB/s (roofline basis)")
     for dt in ("float64", "float32"):
+        nt = res.get(f"roofline_fraction_nt_{dt}")
         lines.append(f"fluid step {dt}: {res[f'mlups_{dt}']:7.1f} MLUPS   roofline "
                      f"{res[f'roofline_mlups_{dt}']:7.1f} MLUPS   fraction {res[f'roofline_fraction_{dt}']:.2f}"
-                     f"   (of the non-temporal roofline: {res[f'roofline_fraction_nt_{dt}']:.2f})")
+                     + (f"   (of the non-temporal roofline: {nt:.2f})" if nt else ""))
     if "particle_step_s" in res:
         lines.append(f"dense bed at rest under random forcing, 286 spheres: {res['collisions_per_s']:.3g} collisions/s "
                      f"({res['collisions_per_step']:.0f} collisions/step, {res['particle_step_s'] * 1e3:.2f} ms/step = "
@@ -141,8 +176,8 @@ def format_table(res: dict) -> str:
     return "\n".join(lines)
 
 
-def main(as_json: bool = False) -> int:
-    res = run()
+def main(backend: str, as_json: bool = False) -> int:
+    res = run(backend)
     print(json.dumps(res) if as_json else format_table(res))
     return 0
 
@@ -183,12 +218,13 @@ def particle_update(bed_path, ps: dict, steps: int = 200) -> dict:
             "collisions_per_s": n / el if el > 0 else 0.0}
 
 
-def ibm_step(bed_path, ps: dict, steps: int = 3) -> dict:
+def ibm_step(bed_path, ps: dict, backend: str, steps: int = 3) -> dict:
     """The immersed-boundary forcing for the paper's spheres (calibrated a_g) on the paper's
     grid, with the paper profile's forcing, and the coupled fluid + IBM step."""
     with xr.open_dataset(bed_path) as ds:
         x = np.column_stack([ds.x, ds.y, ds.z]) * ps["a"]
-    fl = Fluid(ps["grid"], nu=ps["nu"], wall_velocity_top=(0.01, 0.0), force_field=True)
+    fl = Fluid(ps["grid"], nu=ps["nu"], wall_velocity_top=(0.01, 0.0), force_field=True, backend=backend)
+    sync = fl.backend.synchronize
     forcing = ps["forcing"]
     ib = SphereBoundary(a_g_for(ps["a"], ps["nu"], ps["dtype"], forcing), forcing)
     v = np.zeros_like(x)
@@ -196,12 +232,15 @@ def ibm_step(bed_path, ps: dict, steps: int = 3) -> dict:
     ib.force(fl, x, v, w)  # compile
     fl.step()
     t_ibm = t_fluid = 0.0
+    sync()
     for _ in range(steps):
         t = time.perf_counter()
         ib.force(fl, x, v, w, residual=False)
+        sync()
         t_ibm += time.perf_counter() - t
         t = time.perf_counter()
         fl.step()
+        sync()
         t_fluid += time.perf_counter() - t
     npts = len(x) * len(ib.normals)
     cells = fl.nx * fl.ny * fl.nz
@@ -209,17 +248,17 @@ def ibm_step(bed_path, ps: dict, steps: int = 3) -> dict:
             "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
 
 
-def bed_step(bed_path, steps: int = 10) -> dict:
+def bed_step(bed_path, backend: str, steps: int = 10) -> dict:
     """The coupled step of case B at the paper's settings, timed operator by operator through the
     stepper's own hooks (Stepper.timed) after the bed has been sheared for a few steps."""
     with xr.open_dataset(bed_path) as ds:
         h = float(ds.attrs["bed_height"])
-    st = Stepper(load_scene(case_scene("B", BENCH_PROFILE, str(bed_path), h)))
+    st = Stepper(load_scene(case_scene("B", BENCH_PROFILE, str(bed_path), h), [f"run.backend={backend}"]))
     st(3)
     ops = st.timed(steps)
     parts = {"ibm": ops.pop("immersed boundary"), "fluid": ops.pop("fluid"), "particles": sum(ops.values())}
     total = sum(parts.values()) / steps
-    cells = st.fluid.h[0].size
+    cells = st.fluid.nx * st.fluid.ny * st.fluid.nz
     return {"bed_step_s": total, "bed_step_mlups": cells / total / 1e6,
             **{f"bed_step_{k}_s": v / steps for k, v in parts.items()},
             **{f"bed_step_op_{k.replace(' ', '_').replace('-', '_').lower()}_s": v / steps for k, v in ops.items()}}

@@ -13,9 +13,15 @@ import os
 import sys
 from pathlib import Path
 
-from .config.enums import DeltaKernel, FluidDtype, Scaling, values
+from .config.enums import Backend, DeltaKernel, FluidDtype, Scaling, values
+from .config.schema import default_of
 from .config.settings import Forcing
 from .errors import SceneError
+
+
+def _backend_option(parser):
+    parser.add_argument("--backend", choices=values(Backend), default=None,
+                        help="where to compute (the scene's run.backend; default: the scene's, cpu unless it says)")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -30,6 +36,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.add_argument("--checkpoint", help="checkpoint file (default OUT.ckpt when the scene sets checkpoint.interval); "
                                         "a run finding one of its own scene resumes from it")
+    _backend_option(r)
     c = sub.add_parser("check", help="validate a scene and print what it implies, without running")
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -53,6 +60,7 @@ def _parser() -> argparse.ArgumentParser:
                    help=f"scale each point's correction by fraction / its row sum (default {f0.scaling})")
     k.add_argument("--fraction", type=float, default=f0.fraction,
                    help=f"fraction of the row-sum scaling (default {f0.fraction})")
+    _backend_option(k)
     cs = sub.add_parser("case", help="run a case of the paper (config/cases.yaml) at a fidelity profile")
     cs.add_argument("case", help="case name, e.g. B")
     cs.add_argument("--profile", default="quick", help="profile of config/profiles.yaml (default quick)")
@@ -61,6 +69,7 @@ def _parser() -> argparse.ArgumentParser:
     cs.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key of the scene")
     cs.add_argument("--print-scene", action="store_true", help="print the scene YAML and exit")
     cs.add_argument("--no-progress", action="store_true")
+    _backend_option(cs)
     lad = sub.add_parser("ladder", help="the error each fidelity profile carries: dense-array drag against Sangani-Acrivos")
     lad.add_argument("--profile", action="append", help="profile of config/profiles.yaml (repeatable; default all)")
     lad.add_argument("--no-variants", action="store_true", help="without the forcing variants of config/ladder.yaml")
@@ -70,7 +79,24 @@ def _parser() -> argparse.ArgumentParser:
     lad.add_argument("--steps", type=int, default=10, help="steps timed per bed variant with --cost (default 10)")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
+    _backend_option(b)
     return p
+
+
+def _backend_set(args) -> list[str]:
+    """--backend as the scene override it is (refused like any scene key, before any step)."""
+    return [f"run.backend={args.backend}"] if getattr(args, "backend", None) else []
+
+
+def _backend_or_default(args) -> str:
+    """A command without a scene (bench, calibrate): --backend, checked as run.backend is."""
+    from .backends.probe import problem
+
+    name = args.backend or default_of("run.backend")
+    why = problem(name)
+    if why:
+        raise SceneError(why)
+    return name
 
 
 def _partial_path(out: Path) -> Path:
@@ -84,7 +110,7 @@ def cmd_run(args) -> int:
     from .run.loop import run_scene
     from .scene import load_scene
 
-    scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set)
+    scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set + _backend_set(args))
     out = Path(args.output)
     cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
     try:
@@ -123,7 +149,7 @@ def cmd_case(args) -> int:
             write_netcdf(generate(load_bed_config(bed_config_overrides(case, prof)), progress=not args.no_progress), bed)
     with xr.open_dataset(bed) as ds:
         h = float(ds.attrs["bed_height"])
-    scene = load_scene(case_scene(args.case, args.profile, bed, h), args.set)
+    scene = load_scene(case_scene(args.case, args.profile, bed, h), args.set + _backend_set(args))
     if args.print_scene:
         print(dump_scene(scene), end="")
         return 0
@@ -190,7 +216,7 @@ def cmd_calibrate(args) -> int:
     # the forcing options go through the scene schema's particles.ibm section: same ranges, same refusals
     forcing = Forcing.from_section({"kernel": args.kernel, "iterations": args.iterations, "spacing": args.spacing,
                                     "scaling": args.scaling, "fraction": args.fraction})
-    m = calibrate(args.a, args.nu, args.dtype, forcing, args.box)
+    m = calibrate(args.a, args.nu, args.dtype, forcing, args.box, backend=_backend_or_default(args))
     add_entry(m, calibrate_command(args.a, args.nu, args.dtype, forcing, box=args.box))
     print(f"a = {m['a']:.4f} for a_g = {m['a_g']:.4f} (a - a_g = {m['a'] - m['a_g']:.4f}); "
           f"no-slip residual {100 * m['residual_over_U']:.2f}% of U; written to config/calibration.yaml")
@@ -238,7 +264,7 @@ def main(argv=None) -> int:
         if args.command == "bench":
             from .bench import main as bench_main
 
-            return bench_main(args.json)
+            return bench_main(_backend_or_default(args), args.json)
     except SceneError as exc:
         print("error: refused: " + "; ".join(exc.problems), file=sys.stderr)
         return 2

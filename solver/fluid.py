@@ -1,10 +1,14 @@
 """The D3Q19 lattice-Boltzmann fluid: state, parameters and the order of kernel calls.
 
-Method (paper Sec. III uses Somers' scheme; see solver/kernels/cpu.py for why we use TRT):
+Method (paper Sec. III uses Somers' scheme; see solver/backends/cpu/fluid.py for why we use TRT):
 two-relaxation-time collision (Ginzburg et al. 2008) with magic parameter Lambda = 3/16 by
 default, or BGK; Guo et al. (2002) second-order forcing; halfway bounce-back walls at z = 0 and
 z = nz with Ladd's moving-wall term; periodic in x and y. Cell (i, j, k) has its centre at
 (i + 1/2, j + 1/2, k + 1/2), so the walls lie at z = 0 and z = nz exactly.
+
+Every array of the lattice (populations, force field, moments) lives where the backend computes
+(solver/backends/: the host for cpu, the GPU for cuda); `macroscopic` returns host copies, and
+`populations` / `load_populations` carry the state to the host and back for checkpoints.
 """
 from __future__ import annotations
 
@@ -16,15 +20,16 @@ from . import units
 from .config.enums import Collision
 from .config.schema import default_of
 from .errors import InstabilityError
-from .kernels import get_backend
+from .backends import get_backend
 
 
 class Fluid:
     def __init__(self, shape, nu, collision=None, magic=None, dtype=None,
                  z_periodic=False, wall_velocity_bottom=None, wall_velocity_top=None,
-                 body_force=None, force_field=False, backend="cpu"):
+                 body_force=None, force_field=False, backend=None):
         """A D3Q19 fluid on shape = (nx, ny, nz); what is left out takes the scene schema's
-        default (fluid.collision, fluid.magic, fluid.dtype, walls.*.velocity, body_force)."""
+        default (fluid.collision, fluid.magic, fluid.dtype, walls.*.velocity, body_force,
+        run.backend)."""
         def given(value, key):
             return default_of(key) if value is None else value
 
@@ -34,6 +39,7 @@ class Fluid:
         wall_velocity_bottom = given(wall_velocity_bottom, "walls.bottom.velocity")
         wall_velocity_top = given(wall_velocity_top, "walls.top.velocity")
         body_force = given(body_force, "body_force")
+        backend = given(backend, "run.backend")
         self.nx, self.ny, self.nz = (int(n) for n in shape)
         self.shape = (self.nx, self.ny, self.nz)
         self.nu = float(nu)
@@ -55,10 +61,10 @@ class Fluid:
         # without one, and without a body force, the generated kernel has no forcing terms.
         if force_field:
             self.force_mode = "field"
-            self.field = np.zeros((3, self.nz, self.ny, self.nx))
+            self.field = self.backend.zeros((3, self.nz, self.ny, self.nx))
         else:
             self.force_mode = "uniform" if np.any(self.g != 0) else "none"
-            self.field = np.zeros((3, 1, 1, 1))
+            self.field = self.backend.zeros((3, 1, 1, 1))
         q_shape = (19, self.nz, self.ny, self.nx)
         self.h = self.backend.empty(q_shape, self.dtype)
         self.h_next = self.backend.empty(q_shape, self.dtype)
@@ -77,7 +83,7 @@ class Fluid:
         nz, ny, nx = self.nz, self.ny, self.nx
         rho = np.ones((nz, ny, nx)) if rho is None else np.asarray(rho, dtype=np.float64)
         u = np.zeros((3, nz, ny, nx)) if u is None else np.asarray(u, dtype=np.float64)
-        self.backend.equilibrium(np.ascontiguousarray(rho), np.ascontiguousarray(u), self.h)
+        self.backend.equilibrium(self.backend.to_device(rho), self.backend.to_device(u), self.h)
         self.time = 0
 
     def step(self, n: int = 1):
@@ -87,26 +93,39 @@ class Fluid:
             self.h, self.h_next = self.h_next, self.h
             self.time += 1
 
-    def macroscopic(self):
-        """(rho[z, y, x], u[3, z, y, x]) at the current time, u with the Guo half-force shift."""
+    def _moments(self):
+        """(rho, u) on the backend's memory (see macroscopic)."""
         if self._rho is None:
-            self._rho = np.empty((self.nz, self.ny, self.nx))
-            self._u = np.empty((3, self.nz, self.ny, self.nx))
+            self._rho = self.backend.empty((self.nz, self.ny, self.nx))
+            self._u = self.backend.empty((3, self.nz, self.ny, self.nx))
         use_field = self.force_mode == "field"
         self.backend.moments(self.h, self.z_periodic, self.uwall, self.g, use_field, self.field,
                              self._rho, self._u)
         return self._rho, self._u
 
+    def macroscopic(self):
+        """(rho[z, y, x], u[3, z, y, x]) at the current time, u with the Guo half-force shift, on
+        the host (the same arrays on the cpu backend, copies on cuda)."""
+        rho, u = self._moments()
+        return self.backend.to_host(rho), self.backend.to_host(u)
+
+    def populations(self) -> np.ndarray:
+        """The stored (post-collision, f - w) populations on the host: what a checkpoint keeps."""
+        return self.backend.to_host(self.h)
+
+    def load_populations(self, h) -> None:
+        self.backend.copy_into(self.h, h)
+
     def mass(self) -> float:
         """Total mass sum(rho) of the stored populations (streaming and bounce-back move
         populations without creating or destroying any, so this is conserved)."""
-        return float(self.h.size // 19 + np.sum(self.h, dtype=np.float64))
+        return float(self.nx * self.ny * self.nz + self.backend.total(self.h))
 
     def check_stability(self, mach_abort: float):
-        rho, u = self.macroscopic()
         umax = mach_abort * units.CS
-        bad = self.backend.stability(rho, u, umax)
+        bad = self.backend.stability(*self._moments(), umax)
         if bad:
+            rho, u = self.macroscopic()
             finite = np.isfinite(rho).all() and np.isfinite(u).all()
             if not finite:
                 cause = f"non-finite density or velocity in {bad} cells"
@@ -117,7 +136,7 @@ class Fluid:
             raise InstabilityError(self.time, cause)
 
 
-def from_scene(scene: dict, force_field: bool = False, backend: str = "cpu") -> Fluid:
+def from_scene(scene: dict, force_field: bool = False) -> Fluid:
     d = scene["domain"]
     f = scene["fluid"]
     return Fluid(
@@ -125,7 +144,7 @@ def from_scene(scene: dict, force_field: bool = False, backend: str = "cpu") -> 
         z_periodic=scene["boundaries"]["z"] == "periodic",
         wall_velocity_bottom=scene["walls"]["bottom"]["velocity"],
         wall_velocity_top=scene["walls"]["top"]["velocity"],
-        body_force=scene["body_force"], force_field=force_field, backend=backend)
+        body_force=scene["body_force"], force_field=force_field, backend=scene["run"]["backend"])
 
 
 def initial_fields(scene: dict):

@@ -37,19 +37,20 @@ F_ibm = -sum_L F_L dV_L and T_ibm = -sum_L (X_L - x_p) x F_L dV_L; for a free sp
 equations of motion add the rate of change of the momentum of the fluid inside it (rigid-body
 approximation, Uhlmann 2005 Eq. (17); Kempe & Froehlich 2012), rho V_p du_p/dt.
 
-The kernels (solver/kernels/ibm.py) work on the supports only: u* is computed at the nodes the
-points can reach and the force field is cleared only where the previous step spread.
+The kernels (solver/backends/<backend>/ibm.py; the backend is the fluid's) work on the supports
+only: u* is computed at the nodes the points can reach and the force field is cleared only where
+the previous step spread. The spheres stay on the host: their centres and velocities go to the
+backend once per step, the force and torque on them come back once.
 """
 from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
+from .backends import get_backend
+from .backends.cpu.ibm import delta1  # noqa: F401  (the kernels' 1-D delta, for tests and docs)
 from .config.settings import Forcing
-from .kernels import ibm as K
-from .kernels.ibm import delta1  # noqa: F401  (the kernels' 1-D delta, for tests and docs)
 from .surface import surface_points
 
 
@@ -70,37 +71,45 @@ class SphereBoundary:
         self.kind = forcing.delta.code
         self.m = forcing.delta.support
         self.iterations = forcing.iterations
+        self.B = None
         self._n = None
         self._grid = None
-        # no scalar fields to interpolate beside the velocity
-        self._none = np.zeros((0, 1, 1, 1))
-        self._none_out = np.zeros((0, 0))
 
     def _allocate(self, n_spheres, fluid):
+        B = fluid.backend
+        if self.B is not B:
+            self.B = B
+            self._n = self._grid = None
+            self.normals_d = B.to_device(self.normals)
+            # no scalar fields to interpolate beside the velocity
+            self._none = B.zeros((0, 1, 1, 1))
+            self._none_out = B.zeros((0, 0))
         N = n_spheres * len(self.normals)
         if self._n != n_spheres:
-            self.X = np.empty((N, 3))
-            self.Us = np.empty((N, 3))
-            self.Ustar = np.empty((N, 3))
-            self.Uf = np.empty((N, 3))
-            self.FL = np.empty((N, 3))
-            self.dF = np.empty((N, 3))
-            self.i0 = np.empty((N, 3), dtype=np.int64)
-            self.wts = np.empty((N, 3, self.m))
-            self.order = np.empty(N, dtype=np.int64)
+            self.X = B.empty((N, 3))
+            self.Us = B.empty((N, 3))
+            self.Ustar = B.empty((N, 3))
+            self.Uf = B.empty((N, 3))
+            self.FL = B.empty((N, 3))
+            self.dF = B.empty((N, 3))
+            self.i0 = B.empty((N, 3), dtype=np.int64)
+            self.wts = B.empty((N, 3, self.m))
+            self.order = B.empty(N, dtype=np.int64)
             # plain forcing scales every point by 1; row-sum scaling fills this each step
-            self.scale = np.ones(N)
-            self.rows = np.empty((N, 1 if self.forcing.scaled else 0))
+            self.scale = B.to_device(np.ones(N))
+            self.rows = B.empty((N, 1 if self.forcing.scaled else 0))
+            self.F_d = B.empty((n_spheres, 3))
+            self.T_d = B.empty((n_spheres, 3))
             self._n = n_spheres
         grid = (fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic)
         if self._grid != grid:
             nb = fluid.nz if fluid.z_periodic else fluid.nz + self.m - 1
-            self.starts = np.empty(nb + 1, dtype=np.int64)
-            self.mask = np.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
-            self.ustar = np.zeros((3, fluid.nz, fluid.ny, fluid.nx))
+            self.starts = B.empty(nb + 1, dtype=np.int64)
+            self.mask = B.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
+            self.ustar = B.zeros((3, fluid.nz, fluid.ny, fluid.nx))
             # the spread point volumes, only where the scaling needs them
-            self.aux = np.zeros((1 if self.forcing.scaled else 0, fluid.nz, fluid.ny, fluid.nx))
-            fluid.field[:] = 0.0
+            self.aux = B.zeros((1 if self.forcing.scaled else 0, fluid.nz, fluid.ny, fluid.nx))
+            B.copy_into(fluid.field, 0.0)
             self._grid = grid
 
     def constraint_inertia(self, rho=1.0):
@@ -110,7 +119,9 @@ class SphereBoundary:
         surface to the new surface velocity within one step, so the next step's force carries
         the reaction -m_s du_p; solver/particles/spheres.py treats that part implicitly (virtual mass).
         Computed once, on one sphere in a periodic box at rest, with this boundary's points,
-        kernel and iterations."""
+        kernel and iterations, on the CPU whatever the run's backend (a property of the forcing,
+        not of where it runs)."""
+        B = get_backend("cpu")
         n = int(math.ceil(2 * self.a_g + 2 * self.m + 4))
         N = len(self.normals)
         x = np.full((1, 3), n / 2.0 + 0.237)  # off the lattice symmetry points
@@ -120,78 +131,70 @@ class SphereBoundary:
         wts = np.empty((N, 3, self.m))
         order = np.empty(N, dtype=np.int64)
         starts = np.empty(n + 1, dtype=np.int64)
+        none, none_out = np.zeros((0, 1, 1, 1)), np.zeros((0, 0))
         out = []
         for v, w in (((1.0, 0.0, 0.0), (0.0, 0.0, 0.0)), ((0.0, 0.0, 0.0), (0.0, 1.0, 0.0))):
-            K.surface_state(x, np.array([v]), np.array([w]), self.normals, self.a_g, X, Us)
-            K.support_weights(X, self.kind, i0, wts)
-            K.bucket_by_plane(i0, self.m, n, True, order, starts)
+            B.surface_state(x, np.array([v]), np.array([w]), self.normals, self.a_g, X, Us)
+            B.support_weights(X, self.kind, i0, wts)
+            B.bucket_by_plane(i0, self.m, n, True, order, starts)
             field = np.zeros((3, n, n, n))
             FL = np.empty((N, 3))
             scale = np.ones(N)
             if self.forcing.scaled:
                 aux, rows = np.zeros((1, n, n, n)), np.empty((N, 1))
-                K.spread(FL, self.dV, i0, wts, True, order, starts, aux, numba.get_num_threads())
-                K.interpolate(field, aux, i0, wts, True, np.empty((N, 3)), rows)
-                self._row_scale(rows, scale)
-            self._iterate(Us, np.zeros((N, 3)), np.empty((N, 3)), FL, np.empty((N, 3)), i0, wts, True, order,
-                          starts, field, rho, False, scale)
+                B.spread(FL, self.dV, i0, wts, True, order, starts, aux)
+                B.interpolate(field, aux, i0, wts, True, np.empty((N, 3)), rows)
+                B.row_scale(self.fraction, rows, scale)
+            self._iterate(B, Us, np.zeros((N, 3)), np.empty((N, 3)), FL, np.empty((N, 3)), i0, wts, True, order,
+                          starts, field, rho, False, scale, none, none_out)
             F = np.empty((1, 3))
             T = np.empty((1, 3))
-            K.sphere_totals(FL, self.dV, self.normals, self.a_g, F, T)
+            B.sphere_totals(FL, self.dV, self.normals, self.a_g, F, T)
             out.append(-F[0, 0] if v[0] else -T[0, 1])
         return out[0], out[1]
 
-    def _row_scale(self, rows, scale):
-        """s_L = fraction / (M 1)_L from the interpolated point volumes (module docstring)."""
-        np.divide(self.fraction, rows[:, 0], out=scale)
-
-    def _iterate(self, Us, Ustar, Uf, FL, dF, i0, wts, zp, order, starts, field, rho, interpolate_last, scale):
+    def _iterate(self, B, Us, Ustar, Uf, FL, dF, i0, wts, zp, order, starts, field, rho, interpolate_last, scale,
+                 none, none_out):
         """The direct-forcing iterations (Luo et al. 2007): FL accumulates the point forces,
         field the spread force; Uf ends as the interpolated field after the last spread when
         interpolate_last (for the residual), after the one before otherwise. Each correction
         is scaled by the point's s_L (module docstring)."""
-        FL[:] = 0.0
-        Uf[:] = 0.0
+        B.copy_into(FL, 0.0)
+        B.copy_into(Uf, 0.0)
         for it in range(self.iterations):
-            K.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, scale, FL, dF)
-            K.spread(dF, self.dV, i0, wts, zp, order, starts, field, numba.get_num_threads())
+            B.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, scale, FL, dF)
+            B.spread(dF, self.dV, i0, wts, zp, order, starts, field)
             if it < self.iterations - 1 or interpolate_last:
                 # u = u* + f / (2 rho): the correction needs the spread field only
-                K.interpolate(field, self._none, i0, wts, zp, Uf, self._none_out)
+                B.interpolate(field, none, i0, wts, zp, Uf, none_out)
 
     def force(self, fluid, x, v, w, rho=1.0, residual=True):
         """Fill fluid.field with the boundary force for the next stream-collide; return the
-        hydrodynamic force and torque (n, 3) on the spheres (minus what was spread) and the
-        largest no-slip residual |U_s - U| after forcing (None unless residual is true: it
-        costs one more interpolation)."""
+        hydrodynamic force and torque (n, 3) on the spheres (minus what was spread; host
+        arrays) and the largest no-slip residual |U_s - U| after forcing (None unless residual
+        is true: it costs one more interpolation)."""
         if fluid.force_mode != "field":
             raise ValueError("the fluid needs a force field (Fluid(force_field=True)) for the immersed boundary")
-        x = np.ascontiguousarray(x, dtype=np.float64)
-        v = np.ascontiguousarray(v, dtype=np.float64)
-        w = np.ascontiguousarray(w, dtype=np.float64)
         self._allocate(len(x), fluid)
+        B = self.B
+        x, v, w = B.to_device(x), B.to_device(v), B.to_device(w)
         zp = fluid.z_periodic
-        K.surface_state(x, v, w, self.normals, self.a_g, self.X, self.Us)
-        K.support_weights(self.X, self.kind, self.i0, self.wts)
-        K.bucket_by_plane(self.i0, self.m, fluid.nz, zp, self.order, self.starts)
+        B.surface_state(x, v, w, self.normals_d, self.a_g, self.X, self.Us)
+        B.support_weights(self.X, self.kind, self.i0, self.wts)
+        B.bucket_by_plane(self.i0, self.m, fluid.nz, zp, self.order, self.starts)
         # the previous step's force has been applied by the stream-collide: clear it where it
         # was spread, then mark this step's supports and compute u* there
-        K.clear_marked(self.mask, fluid.field, self.aux, numba.get_num_threads())
-        K.mark_supports(self.i0, self.m, zp, self.mask)
-        K.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar, numba.get_num_threads())
+        B.clear_marked(self.mask, fluid.field, self.aux)
+        B.mark_supports(self.i0, self.m, zp, self.mask)
+        B.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar)
         if self.forcing.scaled:
             # the point volumes spread and interpolated back: the row sums of the forcing
-            K.spread(self.FL, self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux,
-                     numba.get_num_threads())
-        K.interpolate(self.ustar, self.aux, self.i0, self.wts, zp, self.Ustar, self.rows)
+            B.spread(self.FL, self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux)
+        B.interpolate(self.ustar, self.aux, self.i0, self.wts, zp, self.Ustar, self.rows)
         if self.forcing.scaled:
-            self._row_scale(self.rows, self.scale)
-        self._iterate(self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
-                      self.starts, fluid.field, rho, residual, self.scale)
-        res = None
-        if residual:
-            res = float(np.abs(self.Us - (self.Ustar + self.Uf * (0.5 / rho))).max())
-        F = np.empty_like(x)
-        T = np.empty_like(x)
-        K.sphere_totals(self.FL, self.dV, self.normals, self.a_g, F, T)
-        return F, T, res
+            B.row_scale(self.fraction, self.rows, self.scale)
+        self._iterate(B, self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
+                      self.starts, fluid.field, rho, residual, self.scale, self._none, self._none_out)
+        res = B.residual(self.Us, self.Ustar, self.Uf, 0.5 / rho) if residual else None
+        B.sphere_totals(self.FL, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d)
+        return np.array(B.to_host(self.F_d)), np.array(B.to_host(self.T_d)), res

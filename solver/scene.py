@@ -22,6 +22,7 @@ from .config.schema import validate_structure
 from .config.yamlio import YAMLError, dump_yaml, read_yaml_file
 from .errors import SceneError
 from .lattice import BYTES_PER_CELL
+from .backends.probe import problem as backend_problem
 from .particles import checks as sphere_checks
 
 
@@ -116,6 +117,9 @@ def physics_problems(scene: dict) -> list[str]:
     if init["kind"] == "shear" and scene["boundaries"]["z"] != "walls":
         problems.append("'initial.kind' = shear needs 'boundaries.z' = walls (the profile runs between them)")
     problems.extend(sphere_checks.scene_problems(scene))
+    why = backend_problem(scene["run"]["backend"])
+    if why:
+        problems.append(why)
     avail = _available_memory()
     if avail and info.memory_bytes > 0.8 * avail:
         problems.append(

@@ -25,3 +25,13 @@ def run_shipped(name, *overrides):
 def pytest_addoption(parser):
     parser.addoption("--results", default=None,
                      help="results/<profile> of a finished workflow run: check its numbers against the paper's")
+
+
+def pytest_ignore_collect(collection_path, config):
+    """tests/cuda_sim runs in a process of its own (tests/unit/backends/test_cuda_backend.py starts
+    it under numba-cuda's simulator); it is collected directly only under the simulator or with
+    DERKSEN_CUDA_TESTS=1 (a GPU machine: DERKSEN_CUDA_TESTS=1 python -m pytest tests/cuda_sim)."""
+    if collection_path.name == "cuda_sim" and collection_path.parent == ROOT / "tests":
+        wanted = os.environ.get("NUMBA_ENABLE_CUDASIM") == "1" or os.environ.get("DERKSEN_CUDA_TESTS") == "1"
+        return not wanted
+    return None

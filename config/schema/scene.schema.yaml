@@ -102,6 +102,12 @@ properties:
         minimum: 0
         default: 0.0
         description: nominal shear rate, for the progress bar's time in units of 1/gamma (0 for none)
+      backend:
+        enum: [cpu, cuda]
+        default: cpu
+        description: >
+          where the fluid and the immersed boundary are computed (solver/backends/): cpu (numba on
+          the host's cores) or cuda (numba-cuda on an NVIDIA GPU; refused where none is found)
   output:
     type: object
     additionalProperties: false

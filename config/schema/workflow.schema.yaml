@@ -13,6 +13,11 @@ properties:
   results:
     type: string
     description: output root directory
+  backend:
+    enum: [cpu, cuda]
+    description: >
+      where the cases and validation scenes compute (the scenes' run.backend); left out, the
+      scene schema's default (cpu). cuda needs a GPU: snakemake figures --config profile=paper backend=cuda
   cases:
     type: array
     items: {type: string}

@@ -44,10 +44,11 @@ def _run_fixed_sphere(fl, ib, L, steps, residual_last=True, progress=None):
     return F, res
 
 
-def measure(a_g, L, nu, dtype: str, forcing: Forcing, g=1e-6, relax_times=6.0, progress=None):
+def measure(a_g, L, nu, dtype: str, forcing: Forcing, g=1e-6, relax_times=6.0, progress=None, backend=None):
     """Run the periodic-array problem to steady state; returns a dict with the hydrodynamic
     radius, the drag, the superficial velocity and the no-slip residual."""
-    fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True)
+    fl = Fluid((L, L, L), nu, dtype=dtype, z_periodic=True, body_force=(g, 0.0, 0.0), force_field=True,
+               backend=backend)
     ib = SphereBoundary(a_g, forcing)
     # the box's momentum relaxes on tau = rho L^3 / (6 pi mu a K): the fluid mass over the drag
     # coefficient; relax_times of it leave exp(-6) ~ 2.5e-3 of the transient
@@ -95,14 +96,14 @@ def measure_quasi_steady(a_g, L, a_expected, nu, dtype: str, forcing: Forcing, r
             "wall_time_s": time.perf_counter() - t0}
 
 
-def calibrate(a, nu, dtype: str, forcing: Forcing, box_over_a, tol=CAL_TOL, log=print):
+def calibrate(a, nu, dtype: str, forcing: Forcing, box_over_a, tol=CAL_TOL, log=print, backend=None):
     """Find a_g whose hydrodynamic radius is a (secant iterations on a - a_g), in a box of side
     ~box_over_a * a; returns the final measurement."""
     L = int(round(box_over_a * a))
     a_g = a - 0.4  # Ladd: a - a_g is typically half a lattice spacing or less
     prev = None
     for _ in range(6):
-        m = measure(a_g, L, nu, dtype, forcing)
+        m = measure(a_g, L, nu, dtype, forcing, backend=backend)
         log(f"a_g = {a_g:.4f}: a = {m['a']:.4f} (L = {L}, {m['steps']} steps, {m['wall_time_s']:.1f} s)")
         if abs(m["a"] - a) < tol:
             return m

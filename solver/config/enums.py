@@ -55,6 +55,13 @@ class Collision(Enum):
     BGK = "bgk"
 
 
+class Backend(Enum):
+    """Where a run computes (solver/backends/)."""
+
+    CPU = "cpu"
+    CUDA = "cuda"
+
+
 class FluidDtype(Enum):
     FLOAT64 = "float64"
     FLOAT32 = "float32"

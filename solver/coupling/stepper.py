@@ -31,10 +31,10 @@ from . import operators as op
 class Stepper:
     """The scene's state (fluid, spheres) and its time step."""
 
-    def __init__(self, scene: dict, backend: str = "cpu"):
+    def __init__(self, scene: dict):
         self.scene = scene
         p = scene.get("particles")
-        fluid = fluid_from_scene(scene, force_field=bool(p), backend=backend)
+        fluid = fluid_from_scene(scene, force_field=bool(p))
         fluid.initialize(*initial_fields(scene))
         self.state = op.State(fluid)
         self.ibm = None
@@ -68,7 +68,7 @@ class Stepper:
         if p["balance_weight"]:
             # the mean pressure gradient that carries the spheres' net weight: without it a
             # fully periodic box accelerates as a whole
-            s.fluid.g = s.fluid.g - sp.net_weight() / s.fluid.h[0].size
+            s.fluid.g = s.fluid.g - sp.net_weight() / (s.fluid.nx * s.fluid.ny * s.fluid.nz)
             self.models.append("weight balance")
 
     # the state, by the names the recorder, the checkpoint and the tests read
@@ -99,9 +99,11 @@ class Stepper:
         """Run n steps and return the seconds spent in each operator (by its name)."""
         out = {o.name: 0.0 for o in self.operators}
         s = self.state
+        sync = s.fluid.backend.synchronize  # a GPU runs asynchronously: time each operator to its end
         for _ in range(n):
             for o in self.operators:
                 t = time.perf_counter()
                 o(s, False)
+                sync()
                 out[o.name] += time.perf_counter() - t
         return out

@@ -29,7 +29,7 @@ def scene_hash(scene: dict) -> str:
 
 def save(path, scene, step, rec, wall_time: float) -> None:
     fl, sp = step.fluid, step.spheres
-    state = {"version": VERSION, "scene_hash": scene_hash(scene), "time": fl.time, "h": fl.h,
+    state = {"version": VERSION, "scene_hash": scene_hash(scene), "time": fl.time, "h": fl.populations(),
              "series": rec.series, "wall_time": wall_time}
     if sp is not None:
         state.update({"x": sp.x, "v": sp.v, "w": sp.w, "v_last": sp._v_last, "w_last": sp._w_last})
@@ -50,7 +50,7 @@ def load(path, scene, step, rec):
     if state.get("version") != VERSION or state.get("scene_hash") != scene_hash(scene):
         raise SceneError(f"checkpoint {path} belongs to another scene or version; remove it to start afresh")
     fl, sp = step.fluid, step.spheres
-    fl.h[...] = state["h"]
+    fl.load_populations(state["h"])
     fl.time = state["time"]
     if sp is not None:
         sp.x[...] = state["x"]

@@ -82,6 +82,6 @@ def test_checking_a_scene_loads_no_compute():
     entry included, without importing numba (the compute stack costs seconds to load)."""
     code = ("import sys\nfrom solver.scene import load_scene, scene_info\n"
             "s = load_scene('sphere_settling')\nscene_info(s)\n"
-            "print('numba' in sys.modules, 'solver.kernels' in sys.modules)")
+            "print('numba' in sys.modules, 'solver.backends.cpu' in sys.modules)")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.stdout.split() == ["False", "False"], r.stderr

@@ -123,7 +123,7 @@ def test_spreading_is_bit_identical_whatever_the_threads():
     bit for bit for any thread count, and equals a plain serial spread to round-off."""
     import numba
 
-    from solver.kernels import ibm as K
+    from solver.backends.cpu import ibm as K
 
     rng = np.random.default_rng(3)
     nz, ny, nx, m = 40, 12, 14, 3

@@ -1,7 +1,7 @@
 import numpy as np
 
 from solver import lattice
-from solver.kernels import cpu
+from solver.backends.cpu import fluid as cpu
 
 
 def test_velocity_set_isotropy():

@@ -13,10 +13,15 @@ from solver.errors import SceneError
 
 @pytest.mark.parametrize("enum, key", [
     (enums.DeltaKernel, "particles.ibm.kernel"), (enums.Scaling, "particles.ibm.scaling"),
-    (enums.Collision, "fluid.collision"), (enums.FluidDtype, "fluid.dtype"),
+    (enums.Collision, "fluid.collision"), (enums.FluidDtype, "fluid.dtype"), (enums.Backend, "run.backend"),
 ])
 def test_enums_list_what_the_scene_schema_allows(enum, key):
     assert enums.values(enum) == subschema(key)["enum"]
+
+
+def test_the_workflow_offers_the_scene_backends():
+    wf = load_schema("workflow.schema.yaml")["properties"]["backend"]["enum"]
+    assert wf == enums.values(enums.Backend) == subschema("run.backend")["enum"]
 
 
 def test_sphere_kinds_match_the_schema_and_the_stored_integers():

@@ -21,15 +21,14 @@ location of halfway bounce-back fixed independently of viscosity when Lambda = 3
 & d'Humieres 2003), which is the property that matters for a wall-bounded shear flow.
 
 Kernels here are plain functions of arrays and scalars; orchestration (which kernels, in what
-order) lives in solver/fluid.py, so a numba.cuda backend can be added as a sibling module with
-the same signatures.
+order) lives in solver/fluid.py; solver/backends/cuda/fluid.py holds the same step for a GPU.
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit, prange
 
-from ..lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
+from ...lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
 
 CX = _CX.copy()
 CY = _CY.copy()
@@ -230,38 +229,3 @@ def equilibrium(rho, u, h_out):
                     cu = cx * ux + cy * uy + cz * uz
                     usq = ux * ux + uy * uy + uz * uz
                     h_out[q, z, y, x] = w * (r - 1.0 + r * (3.0 * cu + 4.5 * cu * cu - 1.5 * usq))
-
-
-@njit(parallel=True, boundscheck=False)
-def stability(rho, u, umax):
-    """Count cells whose density or velocity is non-finite or whose speed exceeds umax.
-
-    Written with `not (x <= limit)` so that NaN is caught; no fastmath here, since
-    fastmath's no-NaN assumption would let the compiler drop exactly this check."""
-    nz, ny, nx = rho.shape
-    bad = 0
-    u2max = umax * umax
-    for z in prange(nz):
-        for y in range(ny):
-            for x in range(nx):
-                s = u[0, z, y, x] ** 2 + u[1, z, y, x] ** 2 + u[2, z, y, x] ** 2
-                r = rho[z, y, x]
-                if not (s <= u2max) or not (r > 0.0) or not (r < 1e300):
-                    bad += 1
-    return bad
-
-
-@njit(parallel=True)
-def stream_copy(a, b):
-    """STREAM 'copy' b = a as LLVM emits it: a memcpy, which glibc performs with non-temporal
-    stores for arrays larger than its threshold (no write-allocate traffic)."""
-    for i in prange(a.shape[0]):
-        b[i] = a[i]
-
-
-@njit(parallel=True)
-def stream_copy_cached(a, b):
-    """STREAM 'copy' with ordinary (write-allocate) stores, the store path of the fluid kernels:
-    adding 0.0 is not an identity for -0.0, so LLVM cannot turn the loop into a memcpy."""
-    for i in prange(a.shape[0]):
-        b[i] = a[i] + 0.0

@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .cpu import FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row
+from .fluid import FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row
 
 # z-planes per spreading chunk: fixed, so the summation order does not depend on the threads
 CHUNK_PLANES = 6

@@ -1,10 +1,11 @@
 """The generated (fast) stream-collide must do exactly what the readable reference kernel in
-solver/kernels/cpu.py does, for every boundary and forcing mode; physics is tested on the
+solver/backends/cpu/fluid.py does, for every boundary and forcing mode; physics is tested on the
 generated kernel in tests/validation."""
 import numpy as np
 import pytest
 
-from solver.kernels import codegen, cpu
+from solver.backends.cpu import codegen
+from solver.backends.cpu import fluid as cpu
 
 
 @pytest.mark.parametrize("z_periodic", [True, False])

@@ -1,0 +1,156 @@
+"""CUDA (numba-cuda) kernels of the D3Q19 fluid: the same step as solver/backends/cpu/fluid.py,
+one thread per cell.
+
+Storage as on the CPU: h[q, z, y, x] = f_q - w_q (deviations from the rest equilibrium, so float32
+keeps its round-off relative to the small non-equilibrium part), x contiguous, so the 32 threads
+of a warp read and write 32 neighbouring cells of one population (coalesced). One fused kernel
+pulls the 19 populations of a cell from its neighbours (periodic in x and y, periodic or halfway
+bounce-back with Ladd's moving-wall term in z), takes the moments with the Guo half-force shift
+(the force field read in the same pass), collides with TRT and writes f*(t+1): one read and one
+write of each population per cell update. The arithmetic follows the CPU reference kernel term by
+term, in float64 registers.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import cuda, float64
+
+from ...lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
+
+CX = _CX.copy()
+CY = _CY.copy()
+CZ = _CZ.copy()
+OPP = _OPP.copy()
+W = _W.copy()
+FCX = CX.astype(np.float64)
+FCY = CY.astype(np.float64)
+FCZ = CZ.astype(np.float64)
+Q = 19
+
+
+@cuda.jit(device=True, inline=True)
+def pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty):
+    """Pre-collision f_q(x) = f*_q(x - c_q); halfway bounce-back at a wall (z = -1/2 or nz - 1/2)
+    with the moving-wall term f_q = f*_{opp q}(x) + 6 w_q c_q . u_w (rho_w = 1)."""
+    zs = z - CZ[q]
+    if zs < 0 or zs >= nz:
+        if z_periodic:
+            zs = zs % nz
+        else:
+            if zs < 0:
+                corr = 6.0 * W[q] * (FCX[q] * ubx + FCY[q] * uby)
+            else:
+                corr = 6.0 * W[q] * (FCX[q] * utx + FCY[q] * uty)
+            return h[OPP[q], z, y, x] + corr
+    return h[q, zs, (y - CY[q]) % ny, (x - CX[q]) % nx]
+
+
+@cuda.jit
+def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, ubx, uby, utx, uty, gx, gy, gz, use_field, field):
+    """One step h_in -> h_out (post-collision to post-collision), TRT with Guo forcing: see
+    solver/backends/cpu/fluid.py::stream_collide for the equations."""
+    nq, nz, ny, nx = h_in.shape
+    i = cuda.grid(1)
+    if i >= nx * ny * nz:
+        return
+    x = i % nx
+    y = (i // nx) % ny
+    z = i // (nx * ny)
+    f = cuda.local.array(19, float64)
+    drho = 0.0
+    jx = 0.0
+    jy = 0.0
+    jz = 0.0
+    for q in range(Q):
+        v = pull(h_in, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty)
+        f[q] = v
+        drho += v
+        jx += FCX[q] * v
+        jy += FCY[q] * v
+        jz += FCZ[q] * v
+    fx = gx
+    fy = gy
+    fz = gz
+    if use_field:
+        fx = gx + field[0, z, y, x]
+        fy = gy + field[1, z, y, x]
+        fz = gz + field[2, z, y, x]
+    inv = 1.0 / (1.0 + drho)
+    ux = (jx + 0.5 * fx) * inv
+    uy = (jy + 0.5 * fy) * inv
+    uz = (jz + 0.5 * fz) * inv
+    usq = ux * ux + uy * uy + uz * uz
+    uf = ux * fx + uy * fy + uz * fz
+    kp = 1.0 - 0.5 * omega_p
+    km = 1.0 - 0.5 * omega_m
+    rho = 1.0 + drho
+    w0 = W[0]
+    feq = w0 * (drho - 1.5 * rho * usq)
+    h_out[0, z, y, x] = f[0] - omega_p * (f[0] - feq) + kp * (-3.0 * w0 * uf)
+    for q in range(1, Q, 2):
+        qb = q + 1
+        w = W[q]
+        cu = FCX[q] * ux + FCY[q] * uy + FCZ[q] * uz
+        cf = FCX[q] * fx + FCY[q] * fy + FCZ[q] * fz
+        ep = w * (drho + rho * (4.5 * cu * cu - 1.5 * usq))
+        em = 3.0 * w * rho * cu
+        fq = f[q]
+        fb = f[qb]
+        dp = kp * w * (9.0 * cu * cf - 3.0 * uf) - omega_p * (0.5 * (fq + fb) - ep)
+        dm = km * 3.0 * w * cf - omega_m * (0.5 * (fq - fb) - em)
+        h_out[q, z, y, x] = fq + dp + dm
+        h_out[qb, z, y, x] = fb + dp - dm
+
+
+@cuda.jit
+def moments(h, z_periodic, ubx, uby, utx, uty, gx, gy, gz, use_field, field, rho_out, u_out):
+    """rho and u (Guo's half-force shift) of the state the next stream delivers, per cell."""
+    nq, nz, ny, nx = h.shape
+    i = cuda.grid(1)
+    if i >= nx * ny * nz:
+        return
+    x = i % nx
+    y = (i // nx) % ny
+    z = i // (nx * ny)
+    drho = 0.0
+    jx = 0.0
+    jy = 0.0
+    jz = 0.0
+    for q in range(Q):
+        v = pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty)
+        drho += v
+        jx += FCX[q] * v
+        jy += FCY[q] * v
+        jz += FCZ[q] * v
+    fx = gx
+    fy = gy
+    fz = gz
+    if use_field:
+        fx = gx + field[0, z, y, x]
+        fy = gy + field[1, z, y, x]
+        fz = gz + field[2, z, y, x]
+    inv = 1.0 / (1.0 + drho)
+    rho_out[z, y, x] = 1.0 + drho
+    u_out[0, z, y, x] = (jx + 0.5 * fx) * inv
+    u_out[1, z, y, x] = (jy + 0.5 * fy) * inv
+    u_out[2, z, y, x] = (jz + 0.5 * fz) * inv
+
+
+@cuda.jit
+def equilibrium(rho, u, h_out):
+    """h = feq(rho, u) - w, for initial conditions."""
+    nq, nz, ny, nx = h_out.shape
+    i = cuda.grid(1)
+    if i >= nx * ny * nz:
+        return
+    x = i % nx
+    y = (i // nx) % ny
+    z = i // (nx * ny)
+    ux = u[0, z, y, x]
+    uy = u[1, z, y, x]
+    uz = u[2, z, y, x]
+    r = rho[z, y, x]
+    usq = ux * ux + uy * uy + uz * uz
+    for q in range(Q):
+        cu = FCX[q] * ux + FCY[q] * uy + FCZ[q] * uz
+        h_out[q, z, y, x] = W[q] * (r - 1.0 + r * (3.0 * cu + 4.5 * cu * cu - 1.5 * usq))

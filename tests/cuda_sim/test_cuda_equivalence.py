@@ -1,0 +1,132 @@
+"""Each CUDA kernel against its CPU counterpart, and a short coupled bed on both backends.
+
+Bounds (float64): the fluid kernels do the same arithmetic in the same order as the CPU reference
+kernel, where the generated CPU kernel sums the populations in another order: round-off of a few
+1e-16 relative on populations of order 1e-2, so 1e-15 absolute. The immersed boundary's spreading
+adds with atomics in an order that varies (solver/backends/cuda/ibm.py): the spread field and the
+forces agree to 1e-12 relative. A coupled run carries these round-off differences through the
+collisions and lubrication of a few steps: 1e-12 in positions and velocities (measured: below
+1e-17 and 1e-18)."""
+import numpy as np
+import pytest
+
+from solver.config.settings import Forcing
+from solver.coupling.stepper import Stepper
+from solver.fluid import Fluid
+from solver.ibm import SphereBoundary
+from solver.run.loop import run_scene
+from solver.scene import load_scene
+
+
+def _fluids(z_periodic, force, dtype="float64", seed=1):
+    """The same random state on both backends, a few steps on."""
+    rng = np.random.default_rng(seed)
+    nx, ny, nz = 6, 5, 7
+    rho = 1 + 0.01 * rng.random((nz, ny, nx))
+    u = 0.02 * (rng.random((3, nz, ny, nx)) - 0.5)
+    field = 1e-4 * (rng.random((3, nz, ny, nx)) - 0.5)
+    out = []
+    for b in ("cpu", "cuda"):
+        fl = Fluid((nx, ny, nz), 0.1, dtype=dtype, z_periodic=z_periodic, wall_velocity_top=(0.02, -0.01),
+                   wall_velocity_bottom=(-0.01, 0.0), body_force=(1e-5, 2e-6, 0.0) if force != "none" else None,
+                   force_field=force == "field", backend=b)
+        fl.initialize(rho, u)
+        if force == "field":
+            fl.backend.copy_into(fl.field, field)
+        fl.step(3)
+        out.append(fl)
+    return out
+
+
+@pytest.mark.parametrize("z_periodic", [True, False])
+@pytest.mark.parametrize("force", ["none", "uniform", "field"])
+def test_fluid_step_moments_and_mass_match_the_cpu(z_periodic, force):
+    cpu, gpu = _fluids(z_periodic, force)
+    assert np.abs(cpu.populations() - gpu.populations()).max() < 1e-15
+    (r0, u0), (r1, u1) = cpu.macroscopic(), gpu.macroscopic()
+    assert np.abs(r0 - r1).max() < 1e-15 and np.abs(u0 - u1).max() < 1e-15
+    assert gpu.mass() == pytest.approx(cpu.mass(), rel=1e-15)
+
+
+def test_float32_populations_match_within_float32_round_off():
+    """float32 lattices: the CPU computes in float32, the GPU kernel in float64 and rounds the
+    result, so they differ by float32 round-off of the populations (6e-8 relative, on values of
+    order 1e-2, over three steps): 1e-8 absolute."""
+    cpu, gpu = _fluids(False, "field", "float32")
+    assert gpu.populations().dtype == np.float32
+    assert np.abs(cpu.populations().astype(float) - gpu.populations()).max() < 1e-8
+
+
+def test_stability_guard_counts_the_same_cells():
+    cpu, gpu = _fluids(False, "none")
+    for fl in (cpu, gpu):
+        fl.check_stability(0.5)  # no refusal
+    assert gpu.backend.stability(*gpu._moments(), 1e-3) == cpu.backend.stability(*cpu._moments(), 1e-3) > 0
+
+
+@pytest.mark.parametrize("section", [{"iterations": 2}, {"iterations": 1, "scaling": "row_sum"}],
+                         ids=["2-plain-passes", "row-sum"])
+def test_immersed_boundary_forcing_matches_the_cpu(section):
+    """A translating and rotating sphere near a moving wall: force, torque, no-slip residual and
+    the spread field on both backends."""
+    res = []
+    for b in ("cpu", "cuda"):
+        fl = Fluid((12, 10, 12), 0.1, wall_velocity_top=(0.02, 0.0), force_field=True, backend=b)
+        ib = SphereBoundary(2.6, Forcing.from_section(section))
+        x = np.array([[5.3, 4.9, 3.2]])  # its support reaches the bottom wall
+        v = np.array([[0.004, -0.002, 0.001]])
+        w = np.array([[0.0, 0.001, -0.0005]])
+        for _ in range(2):
+            F, T, r = ib.force(fl, x, v, w)
+            fl.step()
+        res.append((F, T, r, fl.backend.to_host(fl.field).copy()))
+    (F0, T0, r0, f0), (F1, T1, r1, f1) = res
+    assert np.allclose(F1, F0, rtol=1e-12, atol=0) and np.allclose(T1, T0, rtol=1e-12, atol=0)
+    assert r1 == pytest.approx(r0, rel=1e-12)
+    assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
+
+
+# two free spheres close to a fixed one and to each other, between walls: collisions and
+# lubrication (saturated early, so the spheres do collide within the run) within a few steps
+BED = ["domain.nx=12", "domain.ny=12", "domain.nz=16", "particles.radius=3.0", "particles.gravity=[0, 0, -2e-5]",
+       "walls.bottom.velocity=[0.0, 0.0]", "walls.top.velocity=[0.01, 0.0]", "initial.kind=shear",
+       "particles.collisions.enabled=true", "particles.lubrication.enabled=true", "particles.lubrication.delta=0.1",
+       "particles.lubrication.eps=0.05", "particles.ibm.iterations=1", "particles.ibm.scaling=row_sum",
+       "particles.spheres=[{kind: fixed, position: [6, 6, 3]}, {kind: free, position: [6, 6, 9.05], velocity: [0, 0, -0.05]},"
+       " {kind: free, position: [11, 9.4, 9.05], velocity: [-0.03, -0.02, 0]}]"]
+
+
+def test_a_coupled_bed_gives_the_same_trajectories():
+    out = {}
+    for b in ("cpu", "cuda"):
+        st = Stepper(load_scene("sphere_shear", BED + ["run.steps=4", f"run.backend={b}"]))
+        collisions = 0
+        for _ in range(4):
+            st(1)
+            collisions += st.n_collisions
+        out[b] = (st.spheres.x.copy(), st.spheres.v.copy(), st.spheres.w.copy(), collisions)
+    (x0, v0, w0, n0), (x1, v1, w1, n1) = out["cpu"], out["cuda"]
+    assert n0 == n1 > 0  # the run does collide
+    assert np.abs(x1 - x0).max() < 1e-12 and np.abs(v1 - v0).max() < 1e-12 and np.abs(w1 - w0).max() < 1e-12
+
+
+def test_a_restarted_cuda_run_equals_the_uninterrupted_one(tmp_path):
+    """The checkpoint carries the GPU's populations to the host and back: a run resumed from its
+    checkpoint at step 2 ends where the uninterrupted run ended, within the atomics' round-off."""
+    scene = load_scene("sphere_shear", BED + ["run.steps=4", "output.interval=2", "checkpoint.interval=2",
+                                              "run.backend=cuda"])
+    cp = tmp_path / "run.ckpt"
+    full = run_scene(scene, progress=False, checkpoint_path=cp)  # leaves the checkpoint of step 2
+    assert cp.exists()
+    resumed = run_scene(scene, progress=False, checkpoint_path=cp)
+    for name in ("position", "velocity", "force", "ux_mean"):
+        assert np.abs(resumed[name].values - full[name].values).max() <= 1e-12 * max(1.0, np.abs(full[name].values).max())
+
+
+def test_the_bench_measures_on_the_cuda_backend():
+    """The bench's device paths run (tiny sizes: the simulator is slow); the numbers mean nothing here."""
+    from solver import bench
+    from solver.backends import get_backend
+
+    assert bench.device_bandwidth(get_backend("cuda"), nbytes=8 * 2048, repeats=1) > 0
+    assert bench.fluid_mlups("float64", (6, 5, 7), "cuda", steps=3, warmup=1) > 0
