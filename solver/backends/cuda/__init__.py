@@ -63,9 +63,10 @@ class CudaBackend:
 
     def describe(self) -> str:
         try:
-            return f"cuda ({cuda.get_current_device().name})"
+            name = cuda.get_current_device().name
         except Exception:  # the simulator's device has no real name
             return "cuda (simulator)"
+        return f"cuda ({name.decode() if isinstance(name, bytes) else name})"
 
     # ---------------------------------------------------------------- fluid
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):

@@ -28,7 +28,7 @@ FCZ = CZ.astype(np.float64)
 Q = 19
 
 
-@cuda.jit(device=True, inline=True)
+@cuda.jit(device=True)
 def pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty):
     """Pre-collision f_q(x) = f*_q(x - c_q); halfway bounce-back at a wall (z = -1/2 or nz - 1/2)
     with the moving-wall term f_q = f*_{opp q}(x) + 6 w_q c_q . u_w (rho_w = 1)."""

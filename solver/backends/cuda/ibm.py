@@ -16,7 +16,7 @@ from numba import cuda
 from .fluid import FCX, FCY, FCZ, Q, pull
 
 
-@cuda.jit(device=True, inline=True)
+@cuda.jit(device=True)
 def delta1(r, kind):
     """1-D regularized delta (solver/backends/cpu/ibm.py::delta1): kind 0 Roma et al. (1999)
     3-point, kind 1 Peskin (2002) 4-point."""
@@ -34,7 +34,7 @@ def delta1(r, kind):
     return 0.0
 
 
-@cuda.jit(device=True, inline=True)
+@cuda.jit(device=True)
 def plane(k, nz, z_periodic):
     """Plane index of support plane k, or -1 beyond a wall."""
     if z_periodic:
