@@ -12,20 +12,17 @@ term, in float64 registers.
 """
 from __future__ import annotations
 
-import numpy as np
 from numba import cuda, float64
 
-from ...lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
+from ..cpu.fluid import CX, CY, CZ, FCX, FCY, FCZ, OPP, W  # the lattice's tables, as the CPU kernels hold them
 
-CX = _CX.copy()
-CY = _CY.copy()
-CZ = _CZ.copy()
-OPP = _OPP.copy()
-W = _W.copy()
-FCX = CX.astype(np.float64)
-FCY = CY.astype(np.float64)
-FCZ = CZ.astype(np.float64)
 Q = 19
+
+
+@cuda.jit(device=True)
+def cell(i, nx, ny):
+    """(x, y, z) of flat cell index i, x fastest (the storage order)."""
+    return i % nx, (i // nx) % ny, i // (nx * ny)
 
 
 @cuda.jit(device=True)
@@ -45,6 +42,32 @@ def pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty):
     return h[q, zs, (y - CY[q]) % ny, (x - CX[q]) % nx]
 
 
+@cuda.jit(device=True)
+def pulled(h, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f):
+    """The 19 pre-collision populations of a cell into f, and their moments rho - 1 and
+    sum_q c_q f_q, summed in the CPU reference kernel's order."""
+    drho = 0.0
+    jx = 0.0
+    jy = 0.0
+    jz = 0.0
+    for q in range(Q):
+        v = pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty)
+        f[q] = v
+        drho += v
+        jx += FCX[q] * v
+        jy += FCY[q] * v
+        jz += FCZ[q] * v
+    return drho, jx, jy, jz
+
+
+@cuda.jit(device=True)
+def force_at(field, use_field, gx, gy, gz, x, y, z):
+    """The force density of a cell: the body force, plus the field where one is used."""
+    if use_field:
+        return gx + field[0, z, y, x], gy + field[1, z, y, x], gz + field[2, z, y, x]
+    return gx, gy, gz
+
+
 @cuda.jit
 def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, ubx, uby, utx, uty, gx, gy, gz, use_field, field):
     """One step h_in -> h_out (post-collision to post-collision), TRT with Guo forcing: see
@@ -53,28 +76,10 @@ def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, ubx, uby, utx, uty
     i = cuda.grid(1)
     if i >= nx * ny * nz:
         return
-    x = i % nx
-    y = (i // nx) % ny
-    z = i // (nx * ny)
+    x, y, z = cell(i, nx, ny)
     f = cuda.local.array(19, float64)
-    drho = 0.0
-    jx = 0.0
-    jy = 0.0
-    jz = 0.0
-    for q in range(Q):
-        v = pull(h_in, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty)
-        f[q] = v
-        drho += v
-        jx += FCX[q] * v
-        jy += FCY[q] * v
-        jz += FCZ[q] * v
-    fx = gx
-    fy = gy
-    fz = gz
-    if use_field:
-        fx = gx + field[0, z, y, x]
-        fy = gy + field[1, z, y, x]
-        fz = gz + field[2, z, y, x]
+    drho, jx, jy, jz = pulled(h_in, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f)
+    fx, fy, fz = force_at(field, use_field, gx, gy, gz, x, y, z)
     inv = 1.0 / (1.0 + drho)
     ux = (jx + 0.5 * fx) * inv
     uy = (jy + 0.5 * fy) * inv
@@ -109,26 +114,10 @@ def moments(h, z_periodic, ubx, uby, utx, uty, gx, gy, gz, use_field, field, rho
     i = cuda.grid(1)
     if i >= nx * ny * nz:
         return
-    x = i % nx
-    y = (i // nx) % ny
-    z = i // (nx * ny)
-    drho = 0.0
-    jx = 0.0
-    jy = 0.0
-    jz = 0.0
-    for q in range(Q):
-        v = pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty)
-        drho += v
-        jx += FCX[q] * v
-        jy += FCY[q] * v
-        jz += FCZ[q] * v
-    fx = gx
-    fy = gy
-    fz = gz
-    if use_field:
-        fx = gx + field[0, z, y, x]
-        fy = gy + field[1, z, y, x]
-        fz = gz + field[2, z, y, x]
+    x, y, z = cell(i, nx, ny)
+    f = cuda.local.array(19, float64)
+    drho, jx, jy, jz = pulled(h, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f)
+    fx, fy, fz = force_at(field, use_field, gx, gy, gz, x, y, z)
     inv = 1.0 / (1.0 + drho)
     rho_out[z, y, x] = 1.0 + drho
     u_out[0, z, y, x] = (jx + 0.5 * fx) * inv
@@ -143,9 +132,7 @@ def equilibrium(rho, u, h_out):
     i = cuda.grid(1)
     if i >= nx * ny * nz:
         return
-    x = i % nx
-    y = (i // nx) % ny
-    z = i // (nx * ny)
+    x, y, z = cell(i, nx, ny)
     ux = u[0, z, y, x]
     uy = u[1, z, y, x]
     uz = u[2, z, y, x]

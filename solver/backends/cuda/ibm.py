@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import math
 
-from numba import cuda
+from numba import cuda, float64
 
-from .fluid import FCX, FCY, FCZ, Q, pull
+from .fluid import cell, pulled
 
 
 @cuda.jit(device=True)
@@ -87,9 +87,7 @@ def clear_marked(mask, field, aux):
     i = cuda.grid(1)
     if i >= nx * ny * nz:
         return
-    x = i % nx
-    y = (i // nx) % ny
-    z = i // (nx * ny)
+    x, y, z = cell(i, nx, ny)
     if mask[z, y, x]:
         mask[z, y, x] = 0
         field[0, z, y, x] = 0.0
@@ -124,21 +122,11 @@ def velocity_at_marked(h, mask, z_periodic, ubx, uby, utx, uty, gx, gy, gz, u_ou
     i = cuda.grid(1)
     if i >= nx * ny * nz:
         return
-    x = i % nx
-    y = (i // nx) % ny
-    z = i // (nx * ny)
+    x, y, z = cell(i, nx, ny)
     if not mask[z, y, x]:
         return
-    drho = 0.0
-    jx = 0.0
-    jy = 0.0
-    jz = 0.0
-    for q in range(Q):
-        f = pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty)
-        drho += f
-        jx += FCX[q] * f
-        jy += FCY[q] * f
-        jz += FCZ[q] * f
+    f = cuda.local.array(19, float64)
+    drho, jx, jy, jz = pulled(h, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f)
     inv = 1.0 / (1.0 + drho)
     u_out[0, z, y, x] = (jx + 0.5 * gx) * inv
     u_out[1, z, y, x] = (jy + 0.5 * gy) * inv

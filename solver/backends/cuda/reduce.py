@@ -3,10 +3,10 @@ the no-slip residual, which a run asks for only when it samples, from one transf
 arrays to the host and the CPU's own expressions (so both backends report the same numbers)."""
 from __future__ import annotations
 
-import numpy as np
 from numba import cuda
 
 from ..cpu import reduce as cpu_reduce
+from .fluid import cell
 
 
 @cuda.jit
@@ -17,9 +17,7 @@ def stability(rho, u, u2max, bad):
     i = cuda.grid(1)
     if i >= nx * ny * nz:
         return
-    x = i % nx
-    y = (i // nx) % ny
-    z = i // (nx * ny)
+    x, y, z = cell(i, nx, ny)
     s = u[0, z, y, x] ** 2 + u[1, z, y, x] ** 2 + u[2, z, y, x] ** 2
     r = rho[z, y, x]
     if not (s <= u2max) or not (r > 0.0) or not (r < 1e300):
