@@ -52,9 +52,9 @@ def bed_height_roughness(ds: xr.Dataset, win=None) -> dict:
 
 
 def kinetic_energy(ds: xr.Dataset, gamma0: float, win=None) -> dict:
-    """<k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over the mobile spheres (Fig. 5 caption;
-    solver/contract/measures.py::k_star): its time series, and the mean and standard deviation
-    over the window; n_p <k_p*> for Fig. 7."""
+    """<k_p*> = <|u_p|^2> / 2 / (a gamma0)^2, "averaging over all particles in the bed" (Fig. 5
+    caption; solver/contract/measures.py::k_star): its time series, and the mean and standard
+    deviation over the window; n_p <k_p*>, the total "of all spheres involved" (Fig. 7)."""
     win = window(ds) if win is None else win
     k = measures.k_star(ds, gamma0)
     kw = k[win.values]
@@ -88,23 +88,39 @@ def stokes_velocity(g: float, density_ratio: float, a: float, nu: float) -> floa
     return 2.0 / 9.0 * (density_ratio - 1.0) * g * a * a / nu
 
 
-def velocity_pdf(ux: np.ndarray, Us: float, cutoff: float = 0.02, bins=None):
-    """PDF of u_x / U_s over the samples with |u_x| / U_s > cutoff (Fig. 12; the paper leaves out
-    the resting spheres below 0.02 U_s), and the mean of those samples."""
+def velocity_pdf(ux: np.ndarray, Us: float, cutoff: float = 0.02, bins=None, two_sided: bool = False):
+    """PDF of u_x / U_s and the mean of the samples kept (Fig. 12): "Particles with streamwise
+    velocity less than U_co = 0.02 U_s have been discarded in the PDFs", so a sample is kept when
+    u_x >= U_co (one-sided: a sphere moving upstream is discarded too). two_sided keeps
+    |u_x| >= U_co instead, the other reading of the sentence, ours (its effect on the mean is in
+    the per-case numbers)."""
     s = np.asarray(ux, dtype=float).ravel() / Us
-    s = s[np.abs(s) > cutoff]
+    s = s[np.abs(s) >= cutoff] if two_sided else s[s >= cutoff]
     bins = np.linspace(-0.5, 3.0, 36) if bins is None else bins
     pdf, edges = np.histogram(s, bins=bins, density=True)
     return pdf, edges, float(s.mean()) if s.size else float("nan")
 
 
+FORCE_WINDOW_VISCOUS_TIMES = 100.0  # the paper's: "a stationary time interval of 100 a^2/nu"
+
+
+def force_window(ds: xr.Dataset) -> xr.DataArray:
+    """The samples the force PDFs average over: "averaging over the two homogeneous directions
+    and over time during a stationary time interval of 100 a^2/nu" (Sec. IV D, Fig. 17), taken
+    as the last 100 a^2/nu of the run, and within the averaging window (all of it when the run is
+    shorter than that: the quick and smoke rungs)."""
+    a, nu = float(ds.attrs["a"]), float(ds.attrs["nu"])
+    start = int(ds.time[-1]) - FORCE_WINDOW_VISCOUS_TIMES * a * a / nu
+    return window(ds) & (ds.time >= start)
+
+
 def force_star(ds: xr.Dataset, win=None) -> np.ndarray:
     """F* = F_h / ((4/3) pi a^3 (rho_p - rho) g) of the n_top highest spheres at each sampled
-    time in the window, shape (samples * n_top, 3) (Figs. 17, 18)."""
+    time in the window (default: force_window), shape (samples * n_top, 3) (Figs. 17, 18)."""
     a = float(ds.attrs["a"])
     p = scene(ds)["particles"]
     weight = 4.0 / 3.0 * np.pi * a**3 * (p["density_ratio"] - 1.0) * float(np.linalg.norm(p["gravity"]))
-    win = window(ds) if win is None else win
+    win = force_window(ds) if win is None else win
     z = ds.position.sel(component="z").values[win.values]
     F = ds.force.values[win.values]
     top = n_top(ds)

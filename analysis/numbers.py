@@ -42,6 +42,8 @@ def case_numbers(ds: xr.Dataset) -> dict:
         "solids_flow_rate": bedrun.solids_flow_rate(ds, g0),
         "mean_ux_over_Us": bedrun.velocity_pdf(ux, Us, 0.02)[2],
         "mean_ux_over_Us_half_cutoff": bedrun.velocity_pdf(ux, Us, 0.01)[2],
+        # ours: the two-sided reading of the cut, |u_x| >= U_co (the book sets it beside the paper's)
+        "mean_ux_over_Us_two_sided": bedrun.velocity_pdf(ux, Us, 0.02, two_sided=True)[2],
         "P_Fx_gt_1": bedrun.exceedance(Fs[:, 0]), "P_Fz_gt_1": bedrun.exceedance(Fs[:, 2]),
         "wall_time_s": float(ds.wall_time), "steps": int(ds.attrs["steps_done"]), "mlups": float(ds.mlups),
     }

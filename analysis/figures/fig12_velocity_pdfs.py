@@ -8,7 +8,7 @@ from .common import label, open_cases, save, plt as _plt
 
 NUMBER = 12
 CASES = ['S_Re0p12_rr4_th0p15', 'B', 'C']
-CAPTION = 'PDFs of streamwise particle velocity u_px/U_s for three Shields numbers, Re about 0.12; velocities below 0.02 U_s left out.'
+CAPTION = 'PDFs of streamwise particle velocity u_px/U_s for three Shields numbers, Re about 0.12; velocities below 0.02 U_s left out (one-sided: u_px < U_co discarded).'
 
 
 def make(paths: dict, prefix) -> None:

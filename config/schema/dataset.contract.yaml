@@ -66,7 +66,7 @@ datasets:
       gamma0_t: {group: results, dims: [time], units: per time step,
                  long_name: "shear rate fitted to each sample's interstitial profile (same z range as gamma0)"}
       k_star: {group: results, dims: [time], units: "1",
-               long_name: mean particle kinetic energy <k_p*> = <|u_p|^2> / 2 / (a gamma0)^2}
+               long_name: "mean particle kinetic energy <k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over all n_p spheres of the bed (Fig. 5)"}
       snapshot_pressure: {group: snapshots, dims: [snapshot_time, z, x], units: lattice pressure units,
                           long_name: fluid pressure c_s^2 (rho - 1) on the mid y-plane}
       snapshot_velocity: {group: snapshots, dims: [snapshot_time, component, z, x], units: *V,

@@ -8,8 +8,11 @@ computed here once (paper Secs. II and IV).
   nominal one), fitted by least squares from diagnostics.fit_above_bed radii above the bed's top
   (bed height + a) to diagnostics.fit_below_top radii below the top wall.
 - Re = gamma0 a^2 / nu and theta = rho nu gamma0 / (g (rho_p - rho) 2a) (Sec. II).
-- k* = |u_p|^2 / 2 / (a gamma0)^2, the kinetic energy per unit mass of the spheres in units of
-  (a gamma0)^2 (Fig. 5 caption), from the recorded mean over the mobile spheres (kp_mean).
+- k*: "The particle's linear kinetic energy is non-dimensionalized according to
+  k_p* = 1/2 |u_p|^2 / (a gamma0)^2; <k_p*> indicates averaging over all particles in the bed"
+  (Fig. 5 caption): the mean over all n_p spheres, the glued monolayer (at rest) included, so
+  that n_p <k_p*> is the total kinetic energy "of all spheres involved" (Fig. 7). It is made from
+  the recorded mean over the mobile spheres, kp_mean, times n_mobile / n_p.
 
 Everything is read from the dataset: its variables, and the scene stored in its attributes.
 """
@@ -93,8 +96,11 @@ def shear_rate_series(ds: xr.Dataset, z_lo: float, z_hi: float) -> np.ndarray:
 
 
 def k_star(ds: xr.Dataset, gamma0: float) -> np.ndarray:
-    """<k_p*>(t) = kp_mean / (a gamma0)^2; NaN (not infinite) when no shear rate was measurable."""
+    """<k_p*>(t) over all n_p particles of the bed (module docstring): kp_mean n_mobile / n_p /
+    (a gamma0)^2; NaN (not infinite) when no shear rate was measurable."""
     a = float(ds.attrs["a"])
     if not gamma0 > 0:
         return np.full(ds.sizes["time"], np.nan)
-    return ds.kp_mean.values / (a * gamma0) ** 2
+    n_p = ds.sizes["particle"]
+    n_mobile = int((ds.kind.values == 2).sum())  # SphereKind.FREE, as the contract stores it
+    return ds.kp_mean.values * (n_mobile / n_p) / (a * gamma0) ** 2

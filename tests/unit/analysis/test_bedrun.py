@@ -39,6 +39,7 @@ def synthetic(gamma=1.5e-3, n=100, times=(0, 100, 200, 300), seed=0):
          "velocity": (("time", "particle", "component"), vel),
          "force": (("time", "particle", "component"), force),
          "fixed": (("particle",), fixed),
+         "kind": (("particle",), np.where(fixed == 1, 0, 2).astype(np.int8)),
          # what the recorder writes: the mean over the mobile spheres of |u_p|^2 / 2
          "kp_mean": (("time",), 0.5 * (vel[:, mobile] ** 2).sum(axis=2).mean(axis=1))},
         coords={"time": np.array(times), "z": z, "component": ["x", "y", "z"], "particle": np.arange(n)},
@@ -63,8 +64,11 @@ def test_bed_height_roughness_and_kinetic_energy():
     assert r["bed_height"] == pytest.approx(z_top.mean(), abs=1e-3)
     assert r["z_rms"] == pytest.approx(z_top.std(), abs=1e-3)
     k = bedrun.kinetic_energy(ds, gamma0=1e-3)
-    assert k["mean"] == pytest.approx(0.5 * (2e-4) ** 2 / (A * 1e-3) ** 2)  # mobile spheres only
+    # "averaging over all particles in the bed" (Fig. 5): 90 mobile spheres at 2e-4, 10 glued ones at rest
+    assert k["mean"] == pytest.approx(0.90 * 0.5 * (2e-4) ** 2 / (A * 1e-3) ** 2)
     assert k["std"] == pytest.approx(0, abs=1e-15) and k["total_mean"] == pytest.approx(100 * k["mean"])
+    # n_p <k*> is the total of the spheres: 90 moving ones
+    assert k["total_mean"] == pytest.approx(90 * 0.5 * (2e-4) ** 2 / (A * 1e-3) ** 2)
 
 
 def test_profiles_solids_velocity_and_flux():
@@ -83,9 +87,25 @@ def test_velocity_pdf_cutoff_and_force_exceedance():
     pdf, edges, mean = bedrun.velocity_pdf(u, Us)
     assert mean == pytest.approx(0.5)  # the resting half is below 0.02 U_s and left out
     assert (pdf * np.diff(edges)).sum() == pytest.approx(1.0)
+    # "streamwise velocity less than U_co ... discarded": spheres moving upstream go too; the
+    # two-sided reading |u_x| >= U_co keeps them and lowers the mean
+    back = np.concatenate([u, np.full(50, -0.3 * Us)])
+    assert bedrun.velocity_pdf(back, Us)[2] == pytest.approx(0.5)
+    assert bedrun.velocity_pdf(back, Us, two_sided=True)[2] == pytest.approx((50 * 0.5 - 50 * 0.3) / 100)
     ds = synthetic()
     Fs = bedrun.force_star(ds)
     assert Fs.shape == (3 * 44, 3)  # three samples in the window
     # the top 44 of 100 spheres carry F*_z from 2 * 56/99 to 2
     assert bedrun.exceedance(Fs[:, 2]) == pytest.approx(np.mean(np.linspace(0, 2, 100)[-44:] > 1))
     assert bedrun.stokes_velocity(G, RR, A, NU) == pytest.approx(2 / 9 * 3 * G * 9 / NU)
+
+
+def test_force_pdfs_average_over_the_last_100_viscous_times():
+    """Sec. IV D: "a stationary time interval of 100 a^2/nu": 9000 steps at a = 3, nu = 0.1, the
+    last of a long run; a run shorter than that uses its whole averaging window."""
+    long = synthetic(times=tuple(range(0, 20001, 1000)))
+    win = bedrun.force_window(long)
+    assert int(long.time[win][0]) == 20000 - 9000 and int(win.sum()) == 10
+    assert bedrun.force_star(long).shape == (10 * 44, 3)
+    short = synthetic()
+    assert list(bedrun.force_window(short).values) == list(bedrun.window(short).values)

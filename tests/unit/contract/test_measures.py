@@ -1,6 +1,7 @@
 """solver/contract/measures.py on datasets whose answers are known: a linear interstitial profile
 above the bed gives its slope as gamma0 exactly (least squares on exact data), Re and theta are
-the paper's definitions of it (Sec. II), and k* is undefined, not infinite, without shear."""
+the paper's definitions of it (Sec. II), k* is averaged over all particles of the bed (Fig. 5),
+and it is undefined, not infinite, without shear."""
 import numpy as np
 import pytest
 import xarray as xr
@@ -18,10 +19,12 @@ def _ds(gamma, average_from=100):
     ux = np.where(z > 29, gamma * (z - 10), 1e-3 * np.sin(z))  # inside the bed: anything
     scene = {"particles": {"gravity": [0, 0, -G], "density_ratio": RR},
              "diagnostics": {"average_from": average_from, "n_top": 2, "fit_above_bed": 2.0, "fit_below_top": 1.0}}
+    kind = np.array([0, 0, 2, 2, 2, 2], dtype=np.int8)  # 2 glued, 4 free spheres
     return xr.Dataset({"ux_interstitial": (("time", "z"), np.tile(ux, (3, 1))),
                        "bed_height": (("time",), np.full(3, h)),
-                       "kp_mean": (("time",), np.array([0.0, 2e-8, 4e-8]))},
-                      coords={"time": t, "z": z},
+                       "kp_mean": (("time",), np.array([0.0, 2e-8, 4e-8])),
+                       "kind": (("particle",), kind)},
+                      coords={"time": t, "z": z, "particle": np.arange(6)},
                       attrs={"a": A, "nu": NU, "H": float(NZ), "scene": yaml.safe_dump(scene)})
 
 
@@ -38,7 +41,8 @@ def test_window_and_k_star():
     assert list(measures.averaging_window(ds).values) == [False, False, True]
     late = _ds(1e-3, average_from=10**6)  # a run shorter than its averaging start: the last sample
     assert list(measures.averaging_window(late).values) == [False, False, True]
-    assert measures.k_star(ds, 1e-3) == pytest.approx([0.0, 2e-8 / (A * 1e-3) ** 2, 4e-8 / (A * 1e-3) ** 2])
+    # over all particles of the bed (Fig. 5): kp_mean is the mean of the 4 free spheres, 6 in all
+    assert measures.k_star(ds, 1e-3) == pytest.approx([0.0, 4 / 6 * 2e-8 / (A * 1e-3) ** 2, 4 / 6 * 4e-8 / (A * 1e-3) ** 2])
     assert np.isnan(measures.k_star(ds, 0.0)).all() and np.isnan(measures.k_star(ds, float("nan"))).all()
 
 
