@@ -12,14 +12,17 @@
 # Which cases a figure reads is said once, by the figure's script (analysis/figures: CASES); the
 # profile names are those of config/profiles.yaml.
 
+import yaml
 from snakemake.utils import validate
 
 configfile: "config/workflow.yaml"
 validate(config, "config/schema/workflow.schema.yaml")
 
 from analysis.figures import FIGURES
-from solver.cases import get, load_cases, load_profiles
+from solver.cases import case_scene, get, load_cases, load_profiles, run_steps
+from solver.config.schema import validate_structure
 from solver.errors import SceneError
+from solver.scene import scene_info
 
 PROFILES = load_profiles()
 try:
@@ -30,6 +33,51 @@ PROFILE = config["profile"]
 R = config["results"]  # output root
 THREADS = config["threads"]
 BACKEND = f"--backend {config['backend']}" if config.get("backend") else ""  # the scenes' run.backend
+CASE_SET = " ".join(f"--set {s}" for s in config.get("case_set", []))  # overrides for every case
+COSTS = yaml.safe_load(open("config/costs.yaml"))
+
+
+def case_cost(wildcards):
+    """(steps, output interval, ms per step, minutes) of a case run: the measured cost of its
+    profile and backend (config/costs.yaml) times its steps, with the margin."""
+    case, prof = CASES[RUN[wildcards.case]], PROFILES[wildcards.profile]
+    steps, interval = run_steps(case, prof)
+    for s in config.get("case_set", []):  # a run length set for every case counts too
+        if s.startswith("run.steps="):
+            steps = int(s.split("=", 1)[1])
+    ms = COSTS["ms_per_step"][config.get("backend", "cpu")][wildcards.profile]
+    minutes = COSTS["margin"] * steps * ms / 6e4 + COSTS["startup_minutes"]
+    return steps, interval, ms, minutes
+
+
+def case_runtime(wildcards):
+    """Minutes a case's job asks for; at most config job_minutes (longer runs go on in
+    resubmitted jobs, from their checkpoints)."""
+    minutes = int(case_cost(wildcards)[3]) + 1
+    return min(minutes, config["job_minutes"]) if config.get("job_minutes") else minutes
+
+
+def case_mem_mb(wildcards):
+    """The scene's own memory estimate (what `python -m solver check` prints) plus the Python,
+    numba and dataset overhead of a run (1 GiB), in MB."""
+    scene = validate_structure(case_scene(wildcards.case, wildcards.profile, "bed.nc", 9.0))
+    return int(scene_info(scene).memory_bytes / 2**20) + 1024
+
+
+def case_checkpoints(wildcards):
+    """With config job_minutes: a checkpoint at least four times per job (whole sampling
+    intervals), and a time budget of 70% of the job, after which the case stops at its next
+    checkpoint with exit code 3 (before Slurm would kill it); Snakemake's retries resubmit it
+    and it resumes from that checkpoint."""
+    if not config.get("job_minutes"):
+        return ""
+    steps, interval, ms, _ = case_cost(wildcards)
+    per_job = config["job_minutes"] * 60e3 / 4 / (COSTS["margin"] * ms)
+    n = max(1, int(per_job // interval)) * interval
+    return f"--set checkpoint.interval={n} --time-budget {0.7 * 60 * config['job_minutes']:.0f}"
+
+
+localrules: figures, all, validation, analyse, figure, numbers, book, book_methods
 CASES = load_cases()
 if config.get("cases"):
     # a subset: the figures whose cases it holds, and their numbers
@@ -128,6 +176,9 @@ rule bed:
         box=bed_box,
     log:
         R + "/{profile}/logs/bed_seed{seed}_layers{layers}.log",
+    resources:
+        runtime=10,
+        mem_mb=1024,
     shell:
         "python -m solver bed -o {output} --seed {wildcards.seed} --layers {wildcards.layers} {params.box} "
         "--no-progress > {log} 2>&1"
@@ -143,9 +194,17 @@ rule case:
     log:
         R + "/{profile}/logs/case_{case}.log",
     threads: THREADS
+    resources:
+        runtime=case_runtime,
+        mem_mb=case_mem_mb,
+        cpus_per_task=THREADS,
+        gpu=1 if config.get("backend") == "cuda" else 0,
+    params:
+        checkpoints=case_checkpoints,
     shell:
+        # a resubmitted job finds OUTPUT.ckpt and resumes from it (solver/run/checkpoint.py)
         "python -m solver case {wildcards.case} --profile {wildcards.profile} --bed {input.bed} "
-        "-o {output} --no-progress " + BACKEND + " > {log} 2>&1"
+        "-o {output} --no-progress " + BACKEND + " " + CASE_SET + " {params.checkpoints} >> {log} 2>&1"
 
 
 rule analyse:

@@ -80,6 +80,15 @@ def bed_config_overrides(case: dict, profile: dict) -> list[str]:
 LAYER_THICKNESS = 1.7  # radii: 44 spheres on 20a x 10a at the bed's phi ~ 0.55
 
 
+def run_steps(case: dict, prof: dict) -> tuple[int, int]:
+    """(steps, sampling interval) of a case at a profile: the profile's run length in units of
+    the nominal 1/gamma, gamma = Re nu / a^2, in whole sampling intervals."""
+    gamma = case["Re"] * float(prof["nu"]) / float(prof["a"]) ** 2
+    steps = int(math.ceil(prof["run"] / gamma))
+    interval = max(1, steps // prof["samples"])
+    return interval * int(math.ceil(steps / interval)), interval
+
+
 def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: float) -> dict:
     """The scene of a case at a profile, on the bed dataset at bed_path whose bed height (mean
     centre height of the top spheres, in radii) is bed_height."""
@@ -94,9 +103,7 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
     u0 = gamma * (nz - h_top)
     rr = case["density_ratio"]
     g = nu * gamma / (case["theta"] * (rr - 1.0) * 2.0 * a)
-    steps = int(math.ceil(prof["run"] / gamma))
-    interval = max(1, steps // prof["samples"])
-    steps = interval * int(math.ceil(steps / interval))
+    steps, interval = run_steps(case, prof)
     snaps = prof["snapshots"]
     cps = prof["checkpoints"]
     return {

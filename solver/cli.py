@@ -1,6 +1,7 @@
 """Command line: python -m solver run | check | bed | calibrate | case | ladder | bench.
 
-Exit codes: 0 success, 2 bad input (a refused scene), 1 anything else. Errors are printed as one
+Exit codes: 0 success, 2 bad input (a refused scene), 3 stopped at its --time-budget after a
+checkpoint (the same command resumes), 1 anything else. Errors are printed as one
 line; set DERKSEN_DEBUG=1 for the traceback.
 
 Each command imports what it runs inside its own function: `check` then never loads numba or
@@ -11,6 +12,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import time
 from pathlib import Path
 
 from .config.enums import Backend, DeltaKernel, FluidDtype, Scaling, values
@@ -22,6 +24,15 @@ from .errors import SceneError
 def _backend_option(parser):
     parser.add_argument("--backend", choices=values(Backend), default=None,
                         help="where to compute (the scene's run.backend; default: the scene's, cpu unless it says)")
+
+
+def _budget_option(parser):
+    parser.add_argument("--time-budget", type=float, metavar="SECONDS",
+                        help="stop cleanly after this long (from the command's start) at the next checkpoint, "
+                             "exit 3; the same command resumes (a cluster job's time limit less a margin)")
+
+
+STARTED = time.monotonic()  # the command's start: a time budget counts its start-up too
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -37,6 +48,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--checkpoint", help="checkpoint file (default OUT.ckpt when the scene sets checkpoint.interval); "
                                         "a run finding one of its own scene resumes from it")
     _backend_option(r)
+    _budget_option(r)
     c = sub.add_parser("check", help="validate a scene and print what it implies, without running")
     c.add_argument("scene")
     c.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -70,6 +82,7 @@ def _parser() -> argparse.ArgumentParser:
     cs.add_argument("--print-scene", action="store_true", help="print the scene YAML and exit")
     cs.add_argument("--no-progress", action="store_true")
     _backend_option(cs)
+    _budget_option(cs)
     lad = sub.add_parser("ladder", help="the error each fidelity profile carries: dense-array drag against Sangani-Acrivos")
     lad.add_argument("--profile", action="append", help="profile of config/profiles.yaml (repeatable; default all)")
     lad.add_argument("--no-variants", action="store_true", help="without the forcing variants of config/ladder.yaml")
@@ -105,7 +118,7 @@ def _partial_path(out: Path) -> Path:
 
 def cmd_run(args) -> int:
     from .contract.files import write_netcdf
-    from .errors import InstabilityError
+    from .errors import InstabilityError, TimeBudgetExhausted
     from .run.checkpoint import remove
     from .run.loop import run_scene
     from .scene import load_scene
@@ -113,8 +126,15 @@ def cmd_run(args) -> int:
     scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set + _backend_set(args))
     out = Path(args.output)
     cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
+    budget = getattr(args, "time_budget", None)
+    if budget is not None and not cp:
+        raise SceneError("--time-budget needs checkpoints: set checkpoint.interval (or --checkpoint)")
     try:
-        ds = run_scene(scene, progress=not args.no_progress, checkpoint_path=cp)
+        ds = run_scene(scene, progress=not args.no_progress, checkpoint_path=cp,
+                       deadline=None if budget is None else STARTED + budget)
+    except TimeBudgetExhausted as exc:
+        print(f"stopped: {exc}; run the same command again to resume", file=sys.stderr)
+        return 3
     except InstabilityError as exc:
         if exc.partial is not None:
             write_netcdf(exc.partial, _partial_path(out))

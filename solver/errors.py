@@ -19,3 +19,13 @@ class InstabilityError(RuntimeError):
         self.cause = cause
         self.partial = partial
         super().__init__(f"unstable at step {step}: {cause}")
+
+
+class TimeBudgetExhausted(RuntimeError):
+    """A run stopped at its time budget (a cluster job's limit) after writing its checkpoint: the
+    same command resumes it."""
+
+    def __init__(self, step: int, checkpoint):
+        self.step = step
+        self.checkpoint = checkpoint
+        super().__init__(f"stopped at step {step} for its time budget; checkpoint {checkpoint}")

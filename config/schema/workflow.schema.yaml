@@ -13,6 +13,16 @@ properties:
   results:
     type: string
     description: output root directory
+  job_minutes:
+    type: integer
+    minimum: 1
+    description: >
+      the longest job a cluster allows (minutes): a case that needs longer asks for this much and
+      checkpoints at least four times per job; Snakemake's retries resubmit it and it resumes
+  case_set:
+    type: array
+    items: {type: string}
+    description: scene overrides (dotted.key=value) for every case run, e.g. [run.steps=6000]
   backend:
     enum: [cpu, cuda]
     description: >

@@ -16,7 +16,7 @@ import xarray as xr
 from tqdm.auto import tqdm
 
 from ..coupling.stepper import Stepper
-from ..errors import InstabilityError
+from ..errors import InstabilityError, TimeBudgetExhausted
 from ..scene import scene_info
 from . import checkpoint as ckpt
 from .dataset import finish
@@ -27,9 +27,12 @@ def _bar_postfix(step, gamma):
     return {"t*gamma": f"{step.time * gamma:.2f}"} if gamma else {}
 
 
-def run_scene(scene: dict, progress: bool = True, checkpoint_path=None) -> xr.Dataset:
+def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline: float | None = None) -> xr.Dataset:
     """Run a validated scene (solver/scene.py) and return its dataset. With checkpoint_path and
-    checkpoint.interval > 0, checkpoint and resume (module docstring)."""
+    checkpoint.interval > 0, checkpoint and resume (module docstring). With a deadline (a
+    time.monotonic() value: a cluster job's limit less a margin) the run stops at the first
+    checkpoint after it, writes the checkpoint and raises TimeBudgetExhausted, so that a job ends
+    cleanly before it is killed and its resubmission resumes from there."""
     info = scene_info(scene)
     step = Stepper(scene)
     fl = step.fluid
@@ -72,6 +75,8 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None) -> xr.Da
                 rec.snapshot()
             if cp_every and fl.time % cp_every == 0 and fl.time < steps:
                 ckpt.save(checkpoint_path, scene, step, rec, wall_before + time.perf_counter() - t0)
+                if deadline is not None and time.monotonic() > deadline:
+                    raise TimeBudgetExhausted(fl.time, checkpoint_path)
     except InstabilityError as exc:
         status = f"unstable at step {exc.step}: {exc.cause}"
         exc.partial = finish(scene, info, step, rec, wall_before + time.perf_counter() - t0, status)

@@ -71,3 +71,24 @@ def test_ladder_refuses_an_unknown_profile_and_a_bad_measure(tmp_path):
         assert "array_box_over_a" in str(exc) and "1.5" in str(exc)
     else:
         raise AssertionError("a period of 1.5a (overlapping spheres) was accepted")
+
+
+def test_a_run_stops_at_its_time_budget_and_the_same_command_resumes(tmp_path):
+    """--time-budget (a cluster job's limit): the run stops at the first checkpoint after the
+    budget, exit code 3, no output; the same command without it resumes and writes the dataset an
+    uninterrupted run writes, bit for bit."""
+    import numpy as np
+    import xarray as xr
+
+    sets = ["--set", "run.steps=2000", "--set", "checkpoint.interval=500"]
+    out, ref = tmp_path / "c.nc", tmp_path / "ref.nc"
+    r = cli("run", "couette", "-o", str(out), "--no-progress", *sets, "--time-budget", "0")
+    assert r.returncode == 3 and "stopped at step 500" in r.stderr
+    assert not out.exists() and (tmp_path / "c.nc.ckpt").exists()
+    assert cli("run", "couette", "-o", str(out), "--no-progress", *sets).returncode == 0
+    assert cli("run", "couette", "-o", str(ref), "--no-progress", *sets).returncode == 0
+    with xr.open_dataset(out) as a, xr.open_dataset(ref) as b:
+        for name in ("ux_mean", "mass", "fluid_momentum"):
+            assert np.array_equal(a[name].values, b[name].values)
+    r = cli("run", "couette", "-o", str(tmp_path / "x.nc"), "--time-budget", "10")
+    assert r.returncode == 2 and "--time-budget needs checkpoints" in r.stderr

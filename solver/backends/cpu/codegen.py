@@ -25,9 +25,9 @@ import hashlib
 import importlib.util
 import os
 import sys
-import tempfile
 from pathlib import Path
 
+from ...contract.files import write_text
 from ...lattice import C, OPP, Q, W
 
 FORCE_MODES = ("none", "uniform", "field")
@@ -181,10 +181,7 @@ def stream_collide_kernel(shape, force: str, dtype: str, omega_p: float, omega_m
     d.mkdir(parents=True, exist_ok=True)
     path = d / f"d3q19_{digest}.py"
     if not path.exists() or path.read_text() != src:
-        fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
-        with os.fdopen(fd, "w") as fh:
-            fh.write(src)
-        os.replace(tmp, path)  # atomic: concurrent runs never import half a file
+        write_text(src, path)  # atomic: concurrent runs never import half a file
     name = f"solver_generated_d3q19_{digest}"
     spec = importlib.util.spec_from_file_location(name, path)
     mod = importlib.util.module_from_spec(spec)
