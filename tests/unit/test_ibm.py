@@ -1,5 +1,5 @@
 """Immersed boundary: kernel moments, surface points, momentum bookkeeping, no-slip residual,
-and the hydrodynamic radius against Sangani & Acrivos."""
+and the Sangani & Acrivos series (the calibration itself: tests/unit/calibration)."""
 import math
 
 import numpy as np
@@ -10,7 +10,6 @@ from solver.config.settings import Forcing
 from solver.fluid import Fluid
 from solver.ibm import SphereBoundary, delta1, surface_points
 
-PLAIN = Forcing.from_section()  # the scene schema's default forcing (three plain passes)
 
 
 @pytest.mark.parametrize("kind,sum_sq", [(0, 0.5), (1, 3 / 8)])
@@ -83,18 +82,6 @@ def test_no_slip_residual_below_one_percent(iterations, scaling):
     assert res < 0.01 * scale
 
 
-def test_hydrodynamic_radius_is_a_little_larger_than_the_input_radius():
-    """Ladd's calibration at the paper's resolution (a_g = 5.6 in a 24^3 periodic box, nu = 0.1):
-    at steady state the force the boundary exerts balances the body force on the box (within
-    0.5%), and the hydrodynamic radius exceeds a_g by at most half a lattice spacing (paper
-    Sec. III; measured 0.44; at a_g = 3 it is 0.51)."""
-    from solver.calibration.measure import measure
-
-    m = measure(5.6, 24, 0.1, "float64", Forcing.from_section())
-    assert abs(m["drag_ibm_over_fLcube"] - 1) < 5e-3
-    assert 0.0 < m["a"] - m["a_g"] <= 0.5
-
-
 def test_sangani_acrivos_series_against_hasimoto_and_reference_values():
     """The full series of Eq. (60) agrees with the dilute (Hasimoto-type) form to < 1e-4 up to
     chi = 0.5, and reproduces the tabulated values at a = 6 (validation reference)."""
@@ -103,18 +90,6 @@ def test_sangani_acrivos_series_against_hasimoto_and_reference_values():
         assert analytic.sangani_acrivos_K(chi) == pytest.approx(analytic.hasimoto_K(c), rel=1e-4)
     for L, K in ((24, 2.8420), (32, 2.0215), (48, 1.5304), (64, 1.3561), (96, 1.2141)):
         assert analytic.sangani_acrivos_K(12 / L) == pytest.approx(K, abs=1e-4)
-
-
-def test_calibration_table_lookup_and_refusal():
-    from solver.calibration.table import a_g_for
-    from solver.errors import SceneError
-
-    assert 5.4 < a_g_for(6.0, 0.1, "float64", PLAIN) < 5.6  # committed table: a = 6 needs a_g ~ 5.56
-    assert a_g_for(3.0, 0.1, "float64", PLAIN) < a_g_for(4.5, 0.1, "float64", PLAIN) < a_g_for(6.0, 0.1, "float64", PLAIN)
-    with pytest.raises(SceneError, match="python -m solver calibrate --a 6.0 --nu 0.05"):
-        a_g_for(6.0, 0.05, "float64", PLAIN)
-    with pytest.raises(SceneError, match="outside the calibration table"):
-        a_g_for(8.0, 0.1, "float64", PLAIN)
 
 
 def test_spreading_is_bit_identical_whatever_the_threads():
