@@ -12,6 +12,8 @@
 # Which cases a figure reads is said once, by the figure's script (analysis/figures: CASES); the
 # profile names are those of config/profiles.yaml.
 
+import functools
+
 import yaml
 from snakemake.utils import validate
 
@@ -20,7 +22,7 @@ validate(config, "config/schema/workflow.schema.yaml")
 
 from analysis.figures import FIGURES
 from solver.cases import case_scene, get, load_cases, load_profiles, run_steps
-from solver.config.schema import validate_structure
+from solver.config.schema import default_of, validate_structure
 from solver.errors import SceneError
 from solver.scene import scene_info
 
@@ -40,12 +42,17 @@ COSTS = yaml.safe_load(open("config/costs.yaml"))
 def case_cost(wildcards):
     """(steps, output interval, ms per step, minutes) of a case run: the measured cost of its
     profile and backend (config/costs.yaml) times its steps, with the margin."""
-    case, prof = CASES[RUN[wildcards.case]], PROFILES[wildcards.profile]
+    return _case_cost(RUN[wildcards.case], wildcards.profile)
+
+
+@functools.lru_cache(maxsize=None)
+def _case_cost(case_name, profile):
+    case, prof = CASES[case_name], PROFILES[profile]
     steps, interval = run_steps(case, prof)
     for s in config.get("case_set", []):  # a run length set for every case counts too
         if s.startswith("run.steps="):
             steps = int(s.split("=", 1)[1])
-    ms = COSTS["ms_per_step"][config.get("backend", "cpu")][wildcards.profile]
+    ms = COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][profile]
     minutes = COSTS["margin"] * steps * ms / 6e4 + COSTS["startup_minutes"]
     return steps, interval, ms, minutes
 
@@ -60,7 +67,12 @@ def case_runtime(wildcards):
 def case_mem_mb(wildcards):
     """The scene's own memory estimate (what `python -m solver check` prints) plus the Python,
     numba and dataset overhead of a run (1 GiB), in MB."""
-    scene = validate_structure(case_scene(wildcards.case, wildcards.profile, "bed.nc", 9.0))
+    return _case_mem_mb(wildcards.case, wildcards.profile)
+
+
+@functools.lru_cache(maxsize=None)
+def _case_mem_mb(case_name, profile):
+    scene = validate_structure(case_scene(case_name, profile, "bed.nc", 9.0))
     return int(scene_info(scene).memory_bytes / 2**20) + 1024
 
 

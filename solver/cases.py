@@ -60,11 +60,6 @@ def load_profiles(path: Path = PROFILES) -> dict:
     return {name: fill_defaults(copy.deepcopy(p), sub) for name, p in profiles.items()}
 
 
-def names(path: Path = PROFILES) -> list[str]:
-    """The profile names (profiles.yaml owns them: the workflow and the CLI take them from here)."""
-    return list(load_profiles(path))
-
-
 def get(name: str, table: dict, what: str):
     if name not in table:
         raise SceneError(f"unknown {what} {name!r}; allowed: {', '.join(table)}")

@@ -63,7 +63,7 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("--a", type=float, required=True, help="target hydrodynamic radius (lattice spacings)")
     k.add_argument("--nu", type=float, default=0.1, help="kinematic viscosity (default 0.1, every profile's)")
     k.add_argument("--kernel", default=f0.kernel, choices=values(DeltaKernel))
-    k.add_argument("--dtype", default=values(FluidDtype)[0], choices=values(FluidDtype))
+    k.add_argument("--dtype", default=default_of("fluid.dtype"), choices=values(FluidDtype))
     k.add_argument("--box", type=float, default=4.0, help="box side in units of a (default 4)")
     k.add_argument("--iterations", type=int, default=f0.iterations,
                    help=f"direct-forcing iterations per step (default {f0.iterations})")
@@ -102,14 +102,9 @@ def _backend_set(args) -> list[str]:
 
 
 def _backend_or_default(args) -> str:
-    """A command without a scene (bench, calibrate): --backend, checked as run.backend is."""
-    from .backends.probe import problem
-
-    name = args.backend or default_of("run.backend")
-    why = problem(name)
-    if why:
-        raise SceneError(why)
-    return name
+    """A command without a scene (bench, calibrate): --backend or the scene schema's run.backend
+    (an unavailable one is refused when the command first asks for it: backends.get_backend)."""
+    return args.backend or default_of("run.backend")
 
 
 def _partial_path(out: Path) -> Path:

@@ -64,7 +64,6 @@ class SphereBoundary:
         """Surface points of spheres of input radius a_g, forced as `forcing` says (a validated
         particles.ibm section: Forcing.from_section)."""
         self.forcing = forcing
-        self.scaling = forcing.scaling
         self.fraction = forcing.fraction
         self.a_g = float(a_g)
         self.normals, self.dV = surface_points(a_g, forcing.spacing)

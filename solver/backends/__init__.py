@@ -3,18 +3,20 @@ memory.py), so a reader compares them side by side: `cpu` (numba on the host's c
 default) and `cuda` (numba-cuda on an NVIDIA GPU). A scene picks one with run.backend."""
 from __future__ import annotations
 
+from ..errors import SceneError
 from .probe import BACKENDS, problem
 
 _made: dict = {}
 
 
 def get_backend(name: str = "cpu"):
-    """The backend object of that name (one per process); refuses an unknown or unavailable one."""
+    """The backend object of that name (one per process); refuses an unknown or unavailable one
+    with SceneError (exit code 2 on the command line), before anything runs on it."""
     if name in _made:
         return _made[name]
     why = problem(name)
     if why:
-        raise RuntimeError(why)
+        raise SceneError(why)
     if name == "cpu":
         from .cpu import CpuBackend as B
     else:

@@ -6,7 +6,9 @@ from __future__ import annotations
 import importlib
 import os
 
-BACKENDS = ("cpu", "cuda")
+from ..config.enums import Backend, values
+
+BACKENDS = tuple(values(Backend))  # the scene schema's run.backend values (config/enums.py)
 
 
 def cuda_status() -> tuple[bool, str]:

@@ -3,7 +3,7 @@ model reads these, not loose dictionaries, and none of them has a default of its
 missing key is filled from the scene schema by `config.schema.section_defaults`)."""
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 from .enums import DeltaKernel, Scaling
 from .schema import section_defaults
@@ -37,9 +37,6 @@ class Forcing:
     @property
     def scaled(self) -> bool:
         return Scaling(self.scaling) is Scaling.ROW_SUM
-
-    def as_dict(self) -> dict:
-        return asdict(self)
 
     def describe(self) -> str:
         """'roma3, 1 pass(es), row_sum scaling 0.9' (what `check`, the bench and the ladder print)."""
