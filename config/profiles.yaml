@@ -21,9 +21,10 @@ profiles:
     mach_max: 0.35
   quick:
     description: >
-      the workflow's default; every case of the paper in about 2 hours on 2 cores, so runs
-      are short (6/gamma against the paper's 300/gamma) and the bed has no time to become
-      stationary: a first look, not a reproduction
+      the workflow's default; every case of the paper in about 1.5 hours on 2 cores, so runs
+      are short (6/gamma or 45 a^2/nu, against the paper's 300/gamma) and the bed has no time to
+      become stationary: a first look, not a reproduction. Each dataset records whether its flow
+      was developed and its bed stationary (numbers.csv flags those that were not)
     a: 3.0
     nu: 0.1
     L_over_a: 20.0
@@ -31,6 +32,8 @@ profiles:
     H_over_a: 20.0
     run: 6.0
     average_from: 3.0
+    average_from_viscous: 30.0   # the paper's momentum-penetration time (Sec. IV A)
+    window_viscous: 15.0         # so that the high-Re runs average over more than a few samples
     samples: 60
     snapshots: 4
     checkpoints: 12
@@ -48,6 +51,7 @@ profiles:
     H_over_a: 20.0
     run: 300.0
     average_from: 100.0
+    average_from_viscous: 30.0   # never binding here: 100/gamma is 167 a^2/nu at Re 0.6
     samples: 3000
     snapshots: 30
     checkpoints: 300

@@ -75,11 +75,25 @@ def bed_config_overrides(case: dict, profile: dict) -> list[str]:
 LAYER_THICKNESS = 1.7  # radii: 44 spheres on 20a x 10a at the bed's phi ~ 0.55
 
 
+def run_window(case: dict, prof: dict) -> tuple[float, float]:
+    """(start of the averages, run length) in time steps, each the larger of its two time scales:
+    the start max(average_from / gamma, average_from_viscous a^2/nu), the window after it
+    max((run - average_from) / gamma, window_viscous a^2/nu). The paper: "It then takes
+    approximately 30 a^2/nu (~ 4/gamma0 with the default computational settings) for the liquid
+    momentum to penetrate down to the granular bed" (Sec. IV A); at Re 0.6 that is 18/gamma, so a
+    length in 1/gamma alone would average before the flow has reached the bed."""
+    a, nu = float(prof["a"]), float(prof["nu"])
+    gamma = case["Re"] * nu / a**2
+    t_visc = a * a / nu
+    start = max(prof["average_from"] / gamma, prof["average_from_viscous"] * t_visc)
+    window = max((prof["run"] - prof["average_from"]) / gamma, prof["window_viscous"] * t_visc)
+    return start, start + window
+
+
 def run_steps(case: dict, prof: dict) -> tuple[int, int]:
-    """(steps, sampling interval) of a case at a profile: the profile's run length in units of
-    the nominal 1/gamma, gamma = Re nu / a^2, in whole sampling intervals."""
-    gamma = case["Re"] * float(prof["nu"]) / float(prof["a"]) ** 2
-    steps = int(math.ceil(prof["run"] / gamma))
+    """(steps, sampling interval) of a case at a profile: the run length of run_window, in whole
+    sampling intervals of the profile's samples over it."""
+    steps = int(math.ceil(run_window(case, prof)[1]))
     interval = max(1, steps // prof["samples"])
     return interval * int(math.ceil(steps / interval)), interval
 
@@ -116,7 +130,7 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
             "collisions": {"enabled": True, "restitution": case["restitution"], "friction": case["friction"]},
             "lubrication": {"enabled": bool(case["lubrication"]), "delta": case["delta"], "eps": case["eps"]},
         },
-        "diagnostics": {"profiles": True, "average_from": int(prof["average_from"] / gamma),
+        "diagnostics": {"profiles": True, "average_from": int(run_window(case, prof)[0]),
                         "snapshot_interval": interval * max(1, steps // interval // snaps) if snaps else 0},
         "checkpoint": {"interval": interval * max(1, steps // interval // cps) if cps else 0},
         "run": {"steps": steps, "shear_rate_nominal": gamma},

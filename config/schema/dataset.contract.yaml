@@ -67,6 +67,14 @@ datasets:
                  long_name: "shear rate fitted to each sample's interstitial profile (same z range as gamma0)"}
       k_star: {group: results, dims: [time], units: "1",
                long_name: "mean particle kinetic energy <k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over all n_p spheres of the bed (Fig. 5)"}
+      profile_residual: {group: results, dims: [], units: "1",
+                         long_name: "rms deviation of the averaged interstitial profile from its line over the fit range, per gamma0 times the range (ours)"}
+      gamma0_drift: {group: results, dims: [], units: "1",
+                     long_name: "change of the fitted shear rate from the averaging window's first half to its second, per gamma0 (ours)"}
+      bed_height_drift: {group: results, dims: [], units: a,
+                         long_name: "change of the bed height over the averaging window, linear fit (ours)"}
+      k_star_drift: {group: results, dims: [], units: "1",
+                     long_name: "change of <k_p*> from the averaging window's first half to its second, per its window mean (ours)"}
       snapshot_pressure: {group: snapshots, dims: [snapshot_time, z, x], units: lattice pressure units,
                           long_name: fluid pressure c_s^2 (rho - 1) on the mid y-plane}
       snapshot_velocity: {group: snapshots, dims: [snapshot_time, component, z, x], units: *V,
@@ -80,7 +88,7 @@ datasets:
       fluid: [title, scene, status, steps_done, models, nu, tau, tau_minus, magic, collision, dtype, H,
               conventions, solver_version, git_revision]
       spheres: [a, a_g, density_ratio, ibm_points_per_sphere]
-      results: [average_from, shear_fit_z]
+      results: [average_from, shear_fit_z, developed, not_developed_because]
       # written by `python -m solver case` only
       case: [case, profile, bed, theta_target, Re_target]
   bed:

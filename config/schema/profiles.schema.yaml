@@ -20,6 +20,18 @@ properties:
         H_over_a: {type: number, exclusiveMinimum: 0}
         run: {type: number, exclusiveMinimum: 0, description: run length in units of 1/gamma_nominal}
         average_from: {type: number, minimum: 0, description: start of the averages, units of 1/gamma_nominal}
+        average_from_viscous:
+          type: number
+          minimum: 0
+          default: 0
+          description: >
+            the averages start no earlier than this, in viscous times a^2/nu (the time the liquid's
+            momentum needs to reach the bed does not scale with 1/gamma)
+        window_viscous:
+          type: number
+          minimum: 0
+          default: 0
+          description: the averaging window lasts at least this, in viscous times a^2/nu
         samples: {type: integer, minimum: 2, description: time-series samples over the run}
         snapshots: {type: integer, minimum: 0, default: 0, description: fluid snapshots over the run}
         checkpoints: {type: integer, minimum: 0, default: 0, description: checkpoints over the run}

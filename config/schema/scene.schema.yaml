@@ -260,6 +260,40 @@ properties:
         default: 1.0
         description: ... and ends this many radii below the top wall
       n_top: {type: integer, minimum: 1, default: 44, description: spheres that define the bed height}
+      developed:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the criterion (ours; the paper gives none) that the flow above the bed was developed and
+          the bed stationary over the averaging window: a run that exceeds any of these limits is
+          recorded as not developed (dataset attribute `developed`, flagged in numbers.csv)
+        properties:
+          profile_residual:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.02
+            description: >
+              rms deviation of the averaged interstitial profile from its fitted line over the fit
+              range, per gamma0 times the range's height (a developed Couette layer is linear)
+          gamma0_drift:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.05
+            description: change of the fitted shear rate from the window's first half to its second, per gamma0
+          bed_height_drift:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.1
+            description: change of the bed height over the window (linear fit), in radii
+          k_star_drift:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.25
+            description: >
+              change of <k_p*> from the window's first half to its second, per its mean over the
+              window: a k* growing linearly from zero since the start of the run gives 1/3 when the
+              window is the run's second half
       snapshot_interval:
         type: integer
         minimum: 0

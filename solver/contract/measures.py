@@ -104,3 +104,51 @@ def k_star(ds: xr.Dataset, gamma0: float) -> np.ndarray:
     n_p = ds.sizes["particle"]
     n_mobile = int((ds.kind.values == 2).sum())  # SphereKind.FREE, as the contract stores it
     return ds.kp_mean.values * (n_mobile / n_p) / (a * gamma0) ** 2
+
+
+def _halves(values: np.ndarray) -> tuple[float, float]:
+    """Means of the first and second half of a series (finite values only)."""
+    v = np.asarray(values, dtype=float)
+    h = len(v) // 2
+    return float(np.nanmean(v[:max(h, 1)])), float(np.nanmean(v[h:]))
+
+
+def development(ds: xr.Dataset, gamma0: float, fit_z: tuple[float, float], k: np.ndarray) -> dict:
+    """Whether the flow above the bed was developed and the bed stationary over the averaging
+    window: a criterion of ours (the paper gives none; it runs to ~300/gamma0 and averages from
+    ~100/gamma0, Sec. IV A). Four measures, each against its limit in the scene's
+    diagnostics.developed section:
+
+    - profile_residual: rms deviation of the window-averaged interstitial profile from its
+      fitted line over the gamma0 fit range, per gamma0 (z_hi - z_lo). A Couette layer still
+      developing carries its first diffusive mode, a sine over the layer, which this sees.
+    - gamma0_drift: (gamma of the window's second half - of its first half) / gamma0.
+    - bed_height_drift: the bed height's least-squares trend over the window times its
+      length, in radii (compaction or erosion still under way).
+    - k_star_drift: (<k_p*> of the second half - of the first half) / its window mean.
+
+    Returns the four values, `developed` (all within their limits; NaN counts as outside) and
+    `because` (the measures outside, with value and limit; empty when developed)."""
+    win = averaging_window(ds).values
+    lim = scene_of(ds)["diagnostics"]["developed"]
+    a = float(ds.attrs["a"])
+    z_lo, z_hi = fit_z
+    z = ds.z.values
+    sel = (z >= z_lo) & (z <= z_hi)
+    ux = ds.ux_interstitial.values[win].mean(axis=0)[sel]
+    out = {name: float("nan") for name in lim}
+    if gamma0 > 0 and sel.sum() >= 3 and np.all(np.isfinite(ux)):
+        line = np.polyval(np.polyfit(z[sel], ux, 1), z[sel])
+        out["profile_residual"] = float(np.sqrt(np.mean((ux - line) ** 2)) / (gamma0 * (z_hi - z_lo)))
+        g1, g2 = _halves(shear_rate_series(ds, z_lo, z_hi)[win])
+        out["gamma0_drift"] = (g2 - g1) / gamma0
+    t = ds.time.values[win].astype(float)
+    if len(t) >= 2:
+        h = ds.bed_height.values[win] / a
+        out["bed_height_drift"] = float(np.polyfit(t, h, 1)[0] * (t[-1] - t[0]))
+        kw = np.asarray(k)[win]
+        k1, k2 = _halves(kw)
+        mean = float(np.nanmean(kw))
+        out["k_star_drift"] = (k2 - k1) / mean if mean > 0 else float("nan")
+    failed = [f"{n} = {out[n]:.3g} (limit {lim[n]:g})" for n in lim if not abs(out[n]) <= lim[n]]
+    return {**out, "developed": not failed, "because": "; ".join(failed)}

@@ -100,7 +100,8 @@ def finish(scene: dict, info: SceneInfo, step: Stepper, rec: Recorder, wall: flo
 
 
 def bed_results(ds: xr.Dataset) -> None:
-    """gamma0 (Sec. II), Re, theta and k* of a bed run, from its own dataset (measures.py)."""
+    """gamma0 (Sec. II), Re, theta and k* of a bed run, and whether it was developed over its
+    averaging window, from its own dataset (measures.py)."""
     s = measures.shear_numbers(ds)
     z_lo, z_hi = s["fit_z"]
     ds["gamma0"] = variable("gamma0", s["gamma0"])
@@ -108,5 +109,9 @@ def bed_results(ds: xr.Dataset) -> None:
     ds["theta"] = variable("theta", s["theta"])
     ds["gamma0_t"] = variable("gamma0_t", measures.shear_rate_series(ds, z_lo, z_hi))
     ds["k_star"] = variable("k_star", measures.k_star(ds, s["gamma0"]))
+    d = measures.development(ds, s["gamma0"], (z_lo, z_hi), ds.k_star.values)
+    for name in ("profile_residual", "gamma0_drift", "bed_height_drift", "k_star_drift"):
+        ds[name] = variable(name, d[name])
     ds.attrs.update({"average_from": int(measures.scene_of(ds)["diagnostics"]["average_from"]),
-                     "shear_fit_z": [z_lo, z_hi]})
+                     "shear_fit_z": [z_lo, z_hi], "developed": int(d["developed"]),
+                     "not_developed_because": d["because"]})

@@ -50,3 +50,20 @@ def test_the_profile_sets_only_the_scene_keys_it_names():
     s = _scene("B", "paper")
     assert s["particles"]["ibm"] == load_profiles()["paper"]["ibm"]
     assert s["fluid"]["dtype"] == "float64" and s["limits"] == {"mach_max": load_profiles()["paper"]["mach_max"]}
+
+
+def test_run_length_holds_in_both_time_scales():
+    """The paper: momentum needs ~30 a^2/nu to reach the bed (Sec. IV A). At quick, a Re 0.6 run
+    of 6/gamma would be 10 a^2/nu and average from 5 a^2/nu; the viscous floors make it start its
+    averages at 30 a^2/nu and average over 15 a^2/nu, while a Re 0.04 run keeps its 3/gamma + 3/gamma
+    (75 + 75 a^2/nu)."""
+    cases, prof = load_cases(), load_profiles()["quick"]
+    t_visc = prof["a"] ** 2 / prof["nu"]
+    fast, slow = _scene("R_th0p1_Re0p6"), _scene("S_Re0p04_rr4_th0p2")
+    assert fast["diagnostics"]["average_from"] == pytest.approx(30 * t_visc, abs=1)
+    assert fast["run"]["steps"] >= 45 * t_visc
+    assert 45 * t_visc <= fast["run"]["steps"] < 45 * t_visc + fast["output"]["interval"]
+    g = slow["run"]["shear_rate_nominal"]
+    assert cases["S_Re0p04_rr4_th0p2"]["Re"] == 0.04
+    assert slow["diagnostics"]["average_from"] == pytest.approx(3 / g, abs=1)
+    assert 6 / g <= slow["run"]["steps"] < 6 / g + slow["output"]["interval"]
