@@ -99,7 +99,8 @@ BEDS = {name: f"seed{c['bed_seed']}_layers{c['extra_layers']}" for name, c in CA
 SCENES = ["couette", "poiseuille", "taylor_green", "sphere_shear", "sphere_settling", "sphere_wall_shear"]
 SOLVER_SRC = sorted(str(p) for p in Path("solver").rglob("*.py"))
 ANALYSIS_SRC = sorted(str(p) for p in Path("analysis").glob("*.py")) + sorted(
-    str(p) for p in Path("solver/contract").glob("*.py")) + ["config/schema/dataset.contract.yaml"]
+    str(p) for p in Path("solver/contract").glob("*.py")) + ["config/schema/dataset.contract.yaml",
+    "config/analysis.yaml", "config/schema/analysis.schema.yaml"]
 SCHEMAS = sorted(str(p) for p in Path("config/schema").glob("*.yaml"))
 CASE_CONFIG = ["config/cases.yaml", "config/profiles.yaml", "config/calibration.yaml", *SCHEMAS]
 wildcard_constraints:

@@ -16,7 +16,7 @@ import yaml
 
 from solver.contract.files import write_csv
 
-from . import bedrun
+from . import bedrun, onset, settings
 
 PAPER = Path(__file__).resolve().parent.parent / "config" / "paper_numbers.yaml"
 
@@ -33,9 +33,20 @@ def case_numbers(ds: xr.Dataset) -> dict:
     mob = ds.fixed.values == 0
     ux = ds.velocity.values[win][:, mob, 0]
     Fs = bedrun.force_star(ds)
+    flux, flux_err = onset.flux_with_error(ds, g0, settings.load()["onset"]["blocks"])
+    steps = int(ds.attrs["steps_done"])
+    start = float(ds.attrs.get("average_from", 0))
     return {
         "case": ds.attrs.get("case", ""), "profile": ds.attrs.get("profile", ""),
         "theta_target": ds.attrs.get("theta_target"), "Re_target": ds.attrs.get("Re_target"),
+        "density_ratio": float(p["density_ratio"]),
+        # the run and its averaging window in both time scales (1/gamma0 and a^2/nu)
+        "run_gamma0_t": steps * g0, "run_viscous_t": steps * nu / a**2,
+        "average_from_gamma0_t": start * g0, "average_from_viscous_t": start * nu / a**2,
+        # the developed-flow criterion the run recorded (ours; solver/contract/measures.py::development)
+        "developed": bool(ds.attrs.get("developed", 0)), "not_developed_because": ds.attrs.get("not_developed_because", ""),
+        **{k: float(ds[k]) for k in ("profile_residual", "gamma0_drift", "bed_height_drift", "k_star_drift") if k in ds},
+        "solids_flow_rate_error": flux_err,
         "gamma0": s["gamma0"], "Re": s["Re"], "theta": s["theta"], "k_star_mean": k["mean"], "k_star_std": k["std"], "n_p": k["n_p"],
         "total_k_star_mean": k["total_mean"], "total_k_star_rms": float(k["n_p"] * k["std"]),
         "bed_height": b["bed_height"], "z_rms": b["z_rms"],
@@ -49,50 +60,151 @@ def case_numbers(ds: xr.Dataset) -> dict:
     }
 
 
-def _row(quantity, case, paper, ours, source):
-    rel = (ours - paper) / paper if (paper not in (None, 0) and ours is not None and math.isfinite(ours)) else float("nan")
+def _row(quantity, case, paper, ours, source, developed="", note="", check="relative"):
+    """One row of the table. check says how the regeneration tests judge it: `relative` (|ours -
+    paper| / paper within the tolerance), `below` / `at_least` (the paper's statement is a bound:
+    ours below it, or at least it, within the tolerance as an absolute slack)."""
+    rel = (ours - paper) / paper if (paper not in (None, 0) and ours is not None and math.isfinite(ours)
+                                     and check == "relative") else float("nan")
     return {"quantity": quantity, "case": case, "paper": paper, "ours": ours, "relative_difference": rel,
-            "source": source}
+            "source": source, "developed": developed, "note": note, "check": check}
+
+
+def _developed(per_case: dict, names) -> str:
+    """'yes' when every named run recorded a developed flow and stationary bed, else which not
+    (and why, for a single run); '' when none of them is in the run."""
+    runs = [n for n in names if n in per_case]
+    if not runs:
+        return ""
+    bad = [n for n in runs if not per_case[n].get("developed", False)]
+    if not bad:
+        return "yes"
+    if len(runs) == 1:
+        return "no: " + (per_case[bad[0]].get("not_developed_because") or "not recorded")
+    return f"no: {len(bad)} of {len(runs)} runs ({', '.join(bad)})"
+
+
+def sweeps(per_case: dict) -> dict:
+    """The Shields sweeps of the run: the sweep cases (names S_..., Fig. 14, and R_..., Fig. 15)
+    grouped by target Re and density ratio, {(Re, density ratio): [case, ...]}, each with at
+    least three Shields numbers."""
+    groups = {}
+    for name, d in per_case.items():
+        if name.startswith(("S_", "R_")) and d.get("Re_target") is not None:
+            groups.setdefault((float(d["Re_target"]), float(d["density_ratio"])), []).append(name)
+    return {k: sorted(v, key=lambda n: per_case[n]["theta_target"]) for k, v in sorted(groups.items()) if len(v) >= 3}
+
+
+def onset_intervals(per_case: dict) -> dict:
+    """The critical-Shields interval of every sweep (analysis/onset.py), by (Re, density ratio)."""
+    cfg = settings.load()["onset"]
+    out = {}
+    for key, names in sweeps(per_case).items():
+        # the sweep's grid of target theta: "between the second and third data point" (Sec. IV C)
+        # names grid points; the measured theta of each run is within a few % of its target
+        pts = [(per_case[n].get("theta_target", per_case[n].get("theta")), per_case[n]["solids_flow_rate"],
+                per_case[n].get("solids_flow_rate_error", math.nan)) for n in names]
+        out[key] = {**onset.critical_interval(pts, cfg["flux_threshold"], cfg["sigmas"]), "cases": names}
+    return out
 
 
 def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
-    """Rows for every published number we can regenerate from the per-case numbers."""
+    """Rows for every published number we can regenerate from the per-case numbers, each with
+    whether the runs behind it were developed (ours) and a note."""
     P = yaml.safe_load(Path(paper_path).read_text())
     rows = []
     get = lambda c, k: per_case.get(c, {}).get(k)  # noqa: E731
+    dev = lambda *names: _developed(per_case, names)  # noqa: E731
     for c, v in P["cases"].items():
         for q in ("Re", "theta"):
             if q in v:
-                rows.append(_row(q, c, v[q], get(c, q), "Sec. IV A-B text (cases)"))
+                rows.append(_row(q, c, v[q], get(c, q), "Sec. IV A-B text (cases)", dev(c)))
     for c, v in P["figure6_kinetic_energy"].items():
         if isinstance(v, dict):
-            rows.append(_row("k_star_mean", c, v["mean"], get(c, "k_star_mean"), "Fig. 6 caption"))
-            rows.append(_row("k_star_std", c, v["std"], get(c, "k_star_std"), "Fig. 6 caption"))
+            rows.append(_row("k_star_mean", c, v["mean"], get(c, "k_star_mean"), "Fig. 6 caption", dev(c)))
+            rows.append(_row("k_star_std", c, v["std"], get(c, "k_star_std"), "Fig. 6 caption", dev(c)))
     for c, v in P["figure7_total_kinetic_energy"].items():
-        rows.append(_row("total_k_star_mean", c, v["mean"], get(c, "total_k_star_mean"), "Fig. 7 caption"))
-        rows.append(_row("total_k_star_rms", c, v["rms"], get(c, "total_k_star_rms"), "Fig. 7 caption"))
+        rows.append(_row("total_k_star_mean", c, v["mean"], get(c, "total_k_star_mean"), "Fig. 7 caption", dev(c)))
+        rows.append(_row("total_k_star_rms", c, v["rms"], get(c, "total_k_star_rms"), "Fig. 7 caption", dev(c)))
     for c, v in P["figure8_solids_flow_rate_per_width_gamma0_a2"].items():
-        rows.append(_row("solids_flow_rate", c, v, get(c, "solids_flow_rate"), "Sec. IV B text (Fig. 8)"))
+        err = get(c, "solids_flow_rate_error")
+        rows.append(_row("solids_flow_rate", c, v, get(c, "solids_flow_rate"), "Sec. IV B text (Fig. 8)", dev(c),
+                         f"standard error {err:.2g} (ours)" if err is not None and math.isfinite(err) else ""))
     for c, v in P["bed_roughness_zrms_over_a"].items():
-        rows.append(_row("z_rms", c, v, get(c, "z_rms"), "Sec. IV B text"))
+        rows.append(_row("z_rms", c, v, get(c, "z_rms"), "Sec. IV B text", dev(c)))
     f12 = P["figure12_velocity_pdf"]
     c15 = "S_Re0p12_rr4_th0p15"
     rows.append(_row("mean_ux_over_Us", c15, f12["mean_ux_over_Us_theta_0p15"]["simulation"], get(c15, "mean_ux_over_Us"),
-                     "Sec. IV C text (Fig. 12)"))
+                     "Sec. IV C text (Fig. 12)", dev(c15)))
     drop = None
     if get(c15, "mean_ux_over_Us") and get(c15, "mean_ux_over_Us_half_cutoff") is not None:
         drop = 1 - get(c15, "mean_ux_over_Us_half_cutoff") / get(c15, "mean_ux_over_Us")
     rows.append(_row("halving_cutoff_lowers_mean_by", c15, f12["halving_cutoff_lowers_mean_by"], drop,
-                     "Sec. IV C text (Fig. 12)"))
+                     "Sec. IV C text (Fig. 12)", dev(c15)))
     sw = P["shields_sweeps"]
     a, b = "S_Re0p37_rr4_th0p8", "S_Re0p04_rr4_th0p8"
     ratio = get(a, "solids_flow_rate") / get(b, "solids_flow_rate") if get(a, "solids_flow_rate") and get(b, "solids_flow_rate") else None
     rows.append(_row("flux_ratio_theta_0p8_Re_0p37_over_Re_0p04", "sweep", sw["flux_ratio_theta_0p8_Re_0p37_over_Re_0p04"],
-                     ratio, "Sec. IV C text (Fig. 14)"))
-    lo, hi = critical_interval(per_case)
-    rows.append(_row("critical_theta_low", "sweep Re 0.12", sw["critical_interval"][0], lo, "abstract, Sec. IV C (Fig. 14)"))
-    rows.append(_row("critical_theta_high", "sweep Re 0.12", sw["critical_interval"][1], hi, "abstract, Sec. IV C (Fig. 14)"))
+                     ratio, "Sec. IV C text (Fig. 14)", dev(a, b)))
+    rows += onset_rows(per_case, sw["critical_interval"])
+    rows += exceedance_rows(per_case, P["forces"])
     return rows
+
+
+def onset_rows(per_case: dict, paper_interval) -> list[dict]:
+    """The critical-Shields interval of every sweep beside the paper's 0.10 < theta_c < 0.15,
+    which it finds "irrespective of the Reynolds number and the density ratio" (Sec. IV C);
+    a sweep that is not in the run gives a row with no value, so that the table's rows do not
+    depend on what ran."""
+    cfg = settings.load()["onset"]
+    found = onset_intervals(per_case)
+    keys = sorted(set(found) | {(0.12, 4.0)})
+    rows = []
+    for key in keys:
+        r = found.get(key, {})
+        label = f"sweep Re {key[0]:g}, density ratio {key[1]:g}"
+        note = ""
+        if r:
+            sure = f"surely immobile up to {_g(r['low_sure'])}, surely mobile from {_g(r['high_sure'])}"
+            note = (f"threshold {cfg['flux_threshold']:g} (ours), noise floor {r['noise_floor']:.2g}"
+                    f"{'' if r['resolved'] else ' (above the threshold: unresolved)'}; {sure}; {r['n']} runs")
+        src = "abstract, Sec. IV C (Fig. 14)" if key[0] in (0.04, 0.12, 0.37) else "Sec. IV C (Fig. 15: no clear trend with Re)"
+        d = _developed(per_case, r.get("cases", []))
+        rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note))
+        rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note))
+    return rows
+
+
+def exceedance_rows(per_case: dict, forces: dict) -> list[dict]:
+    """P(F_z* > 1) against the paper's statements: "the chance of F_hz* > 1 is practically zero
+    for theta <= 0.1 and gets significant for theta >= 0.15. The horizontal force probability
+    gets non-zero for theta >= 0.1" (Sec. IV D, Fig. 18). Read on the Re 0.12, density ratio 4
+    sweep (Fig. 18's runs): the largest P(F_z* > 1) at theta <= 0.1 (paper: practically zero, below
+    config/analysis.yaml's practically_zero), the smallest at theta >= 0.15 and the smallest
+    P(F_x* > 1) at theta >= 0.1 (paper: significant / non-zero, at or above it). The paper column
+    holds the bound; the note says whether ours keeps to the statement."""
+    eps = settings.load()["exceedance"]["practically_zero"]
+    names = [n for n in per_case if n.startswith("S_Re0p12_rr4_")]
+    th = lambda n: per_case[n]["theta_target"]  # noqa: E731
+    def pick(cond, key, agg):
+        vals = [per_case[n][key] for n in names if cond(th(n)) and math.isfinite(per_case[n].get(key, math.nan))]
+        return agg(vals) if vals else None
+    specs = [("P_Fz_gt_1_max_theta_le_0p1", lambda t: t <= 0.1 + 1e-9, "P_Fz_gt_1", max, "below", forces["P_Fz_star_gt_1"]),
+             ("P_Fz_gt_1_min_theta_ge_0p15", lambda t: t >= 0.15 - 1e-9, "P_Fz_gt_1", min, "at or above", forces["P_Fz_star_gt_1"]),
+             ("P_Fx_gt_1_min_theta_ge_0p1", lambda t: t >= 0.1 - 1e-9, "P_Fx_gt_1", min, "at or above", forces["P_Fx_star_gt_1"])]
+    rows = []
+    for q, cond, key, agg, side, statement in specs:
+        v = pick(cond, key, agg)
+        keeps = "" if v is None else ("keeps to it" if (v < eps if side == "below" else v >= eps) else "does NOT keep to it")
+        rows.append(_row(q, "sweep Re 0.12, density ratio 4", eps, v, "Sec. IV D text (Fig. 18)",
+                         _developed(per_case, [n for n in names if cond(th(n))]),
+                         f"paper: \"{statement}\"; read as {side} {eps:g} (ours); ours {keeps}".strip(),
+                         check="below" if side == "below" else "at_least"))
+    return rows
+
+
+def _g(v) -> str:
+    return "—" if v is None else f"{v:.3g}"
 
 
 def cost_table(per_case: dict) -> list[dict]:
@@ -109,20 +221,6 @@ def cost_table(per_case: dict) -> list[dict]:
                      "mlups": d.get("mlups")})
     rows.sort(key=lambda r: -r["wall_time_s"])
     return rows
-
-
-def critical_interval(per_case: dict, factor: float = 10.0):
-    """The Shields interval of the Re 0.12, density ratio 4 sweep across which the solids flow
-    rate rises most steeply (the largest ratio between neighbouring theta), as Fig. 14 shows the
-    transition; None where the sweep is incomplete."""
-    names = [n for n in per_case if n.startswith("S_Re0p12_rr4_")]
-    pts = sorted((per_case[n]["theta"], per_case[n]["solids_flow_rate"]) for n in names
-                 if math.isfinite(per_case[n]["solids_flow_rate"]))
-    if len(pts) < 3:
-        return None, None
-    ratios = [(max(q[1], 1e-12) / max(p[1], 1e-12), p[0], q[0]) for p, q in zip(pts, pts[1:])]
-    r, lo, hi = max(ratios)
-    return lo, hi
 
 
 write_table = write_csv  # the project's one atomic writer (solver/contract/files.py)

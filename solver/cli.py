@@ -90,6 +90,8 @@ def _parser() -> argparse.ArgumentParser:
     lad.add_argument("--cost", action="store_true",
                      help="instead: the measured cost of every case at each profile (step timed per bed variant)")
     lad.add_argument("--steps", type=int, default=10, help="steps timed per bed variant with --cost (default 10)")
+    lad.add_argument("--wall", action="store_true",
+                     help="instead: drag and torque of a sphere resting on the wall in shear (O'Neill; Goldman, Cox & Brenner)")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     _backend_option(b)
@@ -240,7 +242,7 @@ def cmd_calibrate(args) -> int:
 
 def cmd_ladder(args) -> int:
     from .cases import get, load_profiles
-    from .ladder import case_costs, format_costs, format_rows, rung_errors
+    from .ladder import case_costs, format_costs, format_rows, format_wall_rows, rung_errors, wall_errors
 
     profiles = load_profiles()
     if args.profile:
@@ -251,6 +253,9 @@ def cmd_ladder(args) -> int:
             part = case_costs(name, steps=args.steps, progress=print)
             print(format_costs(part))
             rows += part
+    elif args.wall:
+        rows = wall_errors(profiles, variants=not args.no_variants, progress=print)
+        print(format_wall_rows(rows))
     else:
         rows = rung_errors(profiles, variants=not args.no_variants)
         print(format_rows(rows))

@@ -27,6 +27,7 @@ from .config.settings import Forcing
 from .contract.files import write_netcdf
 from .coupling.stepper import Stepper
 from .particles.bed import generate, load_bed_config
+from .run.loop import run_scene
 from .scene import load_scene
 
 
@@ -52,21 +53,83 @@ def array_drag_errors(a, nu, dtype: str, forcing: Forcing, boxes, re_p, relax_ti
     return rows
 
 
-def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = True) -> list[dict]:
-    """array_drag_errors for every profile (rungs with the same numerics measured once) and, with
-    variants, for the forcing variants of config/ladder.yaml; each row names its rungs."""
-    measure = load_measure() if measure is None else measure
+ONEILL_DRAG = 1.7005   # F / (6 pi mu a^2 gamma), sphere touching a plane wall in shear (O'Neill 1968)
+GCB_TORQUE = 0.944     # T / (4 pi mu a^3 gamma), the same sphere (Goldman, Cox & Brenner 1967)
+
+
+def wall_shear_errors(a, nu, dtype: str, forcing: Forcing, box_over_a, wall_speed_over_a, viscous_times) -> dict:
+    """Drag and torque errors of a fixed calibrated sphere (hydrodynamic radius a) resting on the
+    bottom wall, centre at z = a, in the linear shear of a cubic periodic box of side box_over_a a
+    whose top wall moves: F_x / (1.7005 * 6 pi mu a^2 gamma) - 1 and T_y / (0.944 * 4 pi mu a^3
+    gamma) - 1, after viscous_times a^2/nu from the linear profile (the measure's settings
+    are config/ladder.yaml's `wall`). Unbounded-shear references: the box's own effect is in
+    every rung's number alike."""
+    n = int(round(box_over_a * a))
+    u0 = wall_speed_over_a * a
+    gamma = u0 / n
+    steps = int(math.ceil(viscous_times * a * a / nu))
+    scene = {"name": f"ladder_wall_a{a:g}", "domain": {"nx": n, "ny": n, "nz": n}, "boundaries": {"z": "walls"},
+             "walls": {"top": {"velocity": [u0, 0.0]}}, "fluid": {"nu": nu, "dtype": dtype}, "initial": {"kind": "shear"},
+             "particles": {"radius": float(a), "ibm": forcing.as_section(),
+                           "spheres": [{"kind": "fixed", "position": [n / 2, n / 2, float(a)]}]},
+             "run": {"steps": steps}, "output": {"interval": max(1, steps // 20)}}
+    t = time.perf_counter()
+    ds = run_scene(load_scene(scene), progress=False)
+    wall = time.perf_counter() - t
+    F = float(ds.force.sel(component="x").values[-1, 0])
+    T = float(ds.torque.sel(component="y").values[-1, 0])
+    F_half = float(ds.force.sel(component="x").values[len(ds.time) // 2, 0])
+    return {"a": float(a), "nu": float(nu), "iterations": forcing.iterations, "dtype": dtype, "scaling": forcing.scaling,
+            "fraction": forcing.fraction, "box": n, "steps": steps,
+            "drag_error": F / (ONEILL_DRAG * 6 * math.pi * nu * a * a * gamma) - 1.0,
+            "torque_error": T / (GCB_TORQUE * 4 * math.pi * nu * a**3 * gamma) - 1.0,
+            # how far from steady: the drag's change over the second half of the run
+            "drag_drift": F / F_half - 1.0, "wall_s": wall}
+
+
+def _rungs(profiles: dict, measure: dict, variants: bool) -> dict:
+    """{(a, nu, dtype, forcing): [profile names]}: the distinct numerics of the profiles and, with
+    variants, of config/ladder.yaml's forcing variants (at the first profile's nu and dtype)."""
     rungs: dict[tuple, list[str]] = {}
     for name, p in profiles.items():
         dtype = p.get("dtype") or default_of("fluid.dtype")
         rungs.setdefault((float(p["a"]), float(p["nu"]), dtype, Forcing.from_section(p.get("ibm"))), []).append(name)
     if variants and profiles:
-        # the variants change the forcing alone: at the first profile's viscosity and precision
         first = next(iter(rungs))
         for v in measure["variants"]:
             rungs.setdefault((float(v["a"]), first[1], first[2], Forcing.from_section(v["ibm"])), [])
+    return rungs
+
+
+def wall_errors(profiles: dict, measure: dict | None = None, variants: bool = True, progress=None) -> list[dict]:
+    """wall_shear_errors for every distinct rung (as rung_errors), each row naming its rungs."""
+    measure = load_measure() if measure is None else measure
     rows = []
-    for (a, nu, dtype, forcing), names in rungs.items():
+    for (a, nu, dtype, forcing), names in _rungs(profiles, measure, variants).items():
+        r = {"rung": ", ".join(names) if names else "variant", **wall_shear_errors(a, nu, dtype, forcing, **measure["wall"])}
+        rows.append(r)
+        if progress:
+            progress(format_wall_rows([r]).splitlines()[-1])
+    return rows
+
+
+def format_wall_rows(rows: list[dict]) -> str:
+    return "\n".join(_text_table([
+        ("rung", 14, lambda r: r["rung"]), ("a", 4, lambda r: f"{r['a']:.0f}"),
+        ("iter", 4, lambda r: f"{r['iterations']}"),
+        ("scaling", 12, lambda r: "none" if r["scaling"] == "none" else f"{r['scaling']} {r['fraction']:g}"),
+        ("box", 4, lambda r: f"{r['box']}"), ("drag error", 11, lambda r: f"{100 * r['drag_error']:+.2f}%"),
+        ("torque error", 13, lambda r: f"{100 * r['torque_error']:+.2f}%"),
+        ("drift", 7, lambda r: f"{100 * r['drag_drift']:+.2f}%"), ("wall s", 7, lambda r: f"{r['wall_s']:.0f}")], rows))
+
+
+def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = True) -> list[dict]:
+    """array_drag_errors for every profile (rungs with the same numerics measured once) and, with
+    variants, for the forcing variants of config/ladder.yaml; each row names its rungs."""
+    measure = load_measure() if measure is None else measure
+    rows = []
+    # the variants change the forcing alone: at the first profile's viscosity and precision
+    for (a, nu, dtype, forcing), names in _rungs(profiles, measure, variants).items():
         for r in array_drag_errors(a, nu, dtype, forcing, boxes=measure["array_box_over_a"],
                                    re_p=measure["re_p"], relax_times=measure["relax_times"]):
             rows.append({"rung": ", ".join(names) if names else "variant", **r})

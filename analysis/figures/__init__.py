@@ -1,5 +1,6 @@
 """One script per figure of the paper (figNN_<what>.py): each names the cases it reads (CASES),
-carries the paper's caption (CAPTION) and writes PNG + PDF + metadata with `make(paths, prefix)`.
+carries the paper's caption verbatim (PAPER_CAPTION) and our note apart (NOTE: what we draw
+differently, values the paper does not state), and writes PNG + PDF + metadata with `make(paths, prefix)`.
 Figure scripts read datasets and call analysis functions; no physics in them."""
 from __future__ import annotations
 

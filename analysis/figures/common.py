@@ -10,7 +10,7 @@ import xarray as xr
 from solver.contract.files import atomic_write, write_json
 from solver.contract.layout import require
 
-from .. import bedrun, style
+from .. import bedrun, onset, settings, style
 
 
 def open_cases(paths: dict) -> dict:
@@ -40,13 +40,15 @@ def plt():
     return style.apply()
 
 
-def save(fig, prefix, number: int, caption: str, inputs: dict, script: str) -> None:
-    """prefix.png, prefix.pdf and prefix.json (metadata for the book: caption, inputs, rule)."""
+def save(fig, prefix, number: int, paper_caption: str, note: str, inputs: dict, script: str) -> None:
+    """prefix.png, prefix.pdf and prefix.json (metadata for the book: the paper's caption and our
+    note apart, inputs, the rule and script that made it)."""
     prefix = Path(prefix)
     prefix.parent.mkdir(parents=True, exist_ok=True)
     for ext in ("png", "pdf"):
         atomic_write(f"{prefix}.{ext}", lambda tmp: fig.savefig(tmp, format=ext))
-    meta = {"figure": number, "caption": caption, "inputs": {k: str(v) for k, v in inputs.items()},
+    meta = {"figure": number, "paper_caption": paper_caption, "note": note,
+            "inputs": {k: str(v) for k, v in inputs.items()},
             "script": script, "rule": "figure", "command": f"python -m analysis.figures {number} ..."}
     write_json(meta, f"{prefix}.json")
 
@@ -108,20 +110,28 @@ def velocities_figure(plt, data):
     return fig
 
 
-def sweep_figure(plt, data, series_of, x_of, xlabel):
-    """Solids flow rate phi' against x_of(numbers) in series named by series_of(dataset)
-    (Figs. 14, 15); log-log, zero fluxes drawn at 1e-6."""
-    fig, ax = plt.subplots(figsize=(4.8, 3.6))
+def sweep_points(data, series_of, x_of) -> dict:
+    """{series: [(x, phi', its standard error), ...] sorted by x}: each run's mean solids flux
+    per gamma0 a^2 over its averaging window, with the error of analysis/onset.py."""
+    blocks = settings.load()["onset"]["blocks"]
     series = {}
     for ds in data.values():
         s = bedrun.shear_numbers(ds)
-        series.setdefault(series_of(ds), []).append((x_of(s), bedrun.solids_flow_rate(ds, s["gamma0"])))
-    for key, pts in sorted(series.items()):
-        pts.sort()
-        ax.plot([p[0] for p in pts], [max(p[1], 1e-6) for p in pts], "o-", label=key)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+        q, e = onset.flux_with_error(ds, s["gamma0"], blocks)
+        series.setdefault(series_of(ds), []).append((x_of(s), q, e))
+    return {k: sorted(v) for k, v in sorted(series.items())}
+
+
+def sweep_panel(ax, series: dict, xlabel: str, markers="osd^v") -> None:
+    """phi' against x per series on linear axes (a zero flux is drawn at zero), with error bars
+    of 2 standard errors, ours; the mobility threshold of config/analysis.yaml dashed."""
+    cfg = settings.load()["onset"]
+    for k, (key, pts) in enumerate(series.items()):
+        x, q, e = (np.array(c, dtype=float) for c in zip(*pts))
+        ax.errorbar(x, q, yerr=cfg["sigmas"] * np.nan_to_num(e), fmt=markers[k % len(markers)] + "-", ms=3,
+                    capsize=2, label=key)
+    ax.axhline(cfg["flux_threshold"], color="0.4", ls="--", lw=0.8, label="mobility threshold (ours)")
     ax.set_xlabel(xlabel)
     ax.set_ylabel(r"$\phi'/(\dot\gamma_0 a^2)$")
+    ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]))
     ax.legend(fontsize=6)
-    return fig

@@ -6,7 +6,8 @@ from .common import open_cases, save, plt as _plt
 
 NUMBER = 18
 CASES = ['S_Re0p12_rr4_th0p05', 'S_Re0p12_rr4_th0p1', 'S_Re0p12_rr4_th0p15', 'S_Re0p12_rr4_th0p2', 'S_Re0p12_rr4_th0p3', 'S_Re0p12_rr4_th0p42', 'S_Re0p12_rr4_th0p64', 'S_Re0p12_rr4_th0p8']
-CAPTION = 'Probability of F_h* > 1 on top-layer spheres against the Shields number, Re about 0.12, for the x and z components.'
+PAPER_CAPTION = 'Probability of $F_h^* \\equiv \\frac{F_h}{\\frac{4}{3}\\pi a^3(\\rho_p - \\rho)g}$ on top layer spheres being larger than 1 as a function of the Shields number. $\\text{Re} = 0.12\\text{--}0.13$.'  # verbatim, the paper's
+NOTE = 'The sweep grid is ours, read off Fig. 14. P over the 44 top spheres and the force window of Fig. 17.'  # ours: what we draw and what the paper does not state
 
 
 def make(paths: dict, prefix) -> None:
@@ -23,5 +24,5 @@ def make(paths: dict, prefix) -> None:
     ax.plot(th, [p[1] for p in pts], "o-", label=r"$P(F^*_x > 1)$")
     ax.plot(th, [p[2] for p in pts], "s-", label=r"$P(F^*_z > 1)$")
     ax.set_xlabel(r"$\theta$"); ax.set_ylabel("probability"); ax.legend()
-    save(fig, prefix, NUMBER, CAPTION, paths, __name__)
+    save(fig, prefix, NUMBER, PAPER_CAPTION, NOTE, paths, __name__)
     plt.close(fig)

@@ -26,6 +26,11 @@ class Forcing:
         return cls(kernel=s["kernel"], spacing=float(s["spacing"]), iterations=int(s["iterations"]),
                    scaling=s["scaling"], fraction=float(s["fraction"]))
 
+    def as_section(self) -> dict:
+        """The scene's particles.ibm section of this forcing (the inverse of from_section)."""
+        return {"kernel": self.kernel, "spacing": self.spacing, "iterations": self.iterations,
+                "scaling": self.scaling, "fraction": self.fraction}
+
     @classmethod
     def of_scene(cls, scene: dict) -> "Forcing":
         return cls.from_section(scene["particles"]["ibm"])

@@ -1,19 +1,18 @@
-"""Regeneration checks: the numbers of a finished workflow run beside the paper's, each within
-the tolerance config/tolerances.yaml gives for the run's profile (with its reason).
+"""Regeneration checks: the numbers of a finished workflow run beside the paper's, each judged
+by tests/regeneration/judge.py with the tolerance config/tolerances.yaml gives for the run's
+profile (with its reason; null where the profile cannot support the number).
 
     python -m pytest tests/regeneration --results results/quick
 
-Without --results these tests are skipped (the default run has no finished workflow)."""
+Without --results the row tests are skipped (the default run has no finished workflow); the
+mutation tests in test_judge.py always run."""
 import csv
 import math
 from pathlib import Path
 
 import pytest
-import yaml
 
-from tests.conftest import ROOT
-
-TOL = yaml.safe_load((ROOT / "config" / "tolerances.yaml").read_text())
+from tests.regeneration.judge import TOL, Unsupported, judge, value
 
 
 def _rows(results: Path):
@@ -35,14 +34,19 @@ def test_every_published_quantity_has_a_tolerance():
     assert quantities <= set(TOL), quantities - set(TOL)
     for q, t in TOL.items():
         assert {"paper", "quick", "smoke", "reason"} <= set(t), q
+        for profile in ("paper", "quick", "smoke"):
+            assert t[profile] is None or t[profile] >= 0, (q, profile)
+            if t[profile] is None:
+                assert t.get("unsupported"), f"{q}: a null tolerance needs its `unsupported` reason"
+        assert t["paper"] is not None, f"{q}: the paper's own settings must support every number"
 
 
 def test_number_matches_the_paper(row, request):
     profile = Path(request.config.getoption("--results")).name
-    ours = float(row["ours"]) if row["ours"] not in ("", "None") else math.nan
-    if not math.isfinite(ours):
+    if not math.isfinite(value(row["ours"])):
         pytest.skip(f"{row['case']} not in this run")
-    tol = TOL[row["quantity"]][profile]
-    rel = abs(ours - float(row["paper"])) / abs(float(row["paper"]))
-    assert rel <= tol, (f"{row['quantity']} of {row['case']}: ours {ours:.4g}, paper {row['paper']} "
-                        f"({rel:.0%} > {tol:.0%}: {TOL[row['quantity']]['reason']})")
+    try:
+        ok, what = judge(row, profile)
+    except Unsupported as e:
+        pytest.skip(str(e))
+    assert ok, what

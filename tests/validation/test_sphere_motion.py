@@ -94,3 +94,22 @@ def test_fixed_sphere_touching_the_wall_in_shear():
     assert abs(F - 1) < 0.07, F
     assert abs(T - 1) < 0.20, T
     assert np.isfinite(ds.u_max.values).all()
+
+
+def test_the_ladders_wall_measure_at_the_quick_rung():
+    """solver/ladder.py::wall_shear_errors at a = 3 with the quick rung's forcing (one row-sum
+    scaled pass): drag and torque of a sphere resting on the wall in shear against O'Neill (1968)
+    and Goldman, Cox & Brenner (1967). Measured after 20 a^2/nu: drag -3.6%, torque -18% (the gap
+    beneath the sphere has one lattice spacing at a = 3; the box's own top wall and images, 10a
+    away, are in every rung's number alike); after the 10 a^2/nu run here the drag is still
+    within 2% of that. So: drag within 7% (box effect, 3% at a = 4 in the test above, plus
+    resolution), torque below the reference but by less than 30%, and an error that flips
+    sign or doubles fails."""
+    from solver.config.settings import Forcing
+    from solver.ladder import wall_shear_errors
+
+    r = wall_shear_errors(3.0, 0.1, "float64", Forcing.from_section({"iterations": 1, "scaling": "row_sum",
+                                                                       "fraction": 0.9}), 10.0, 0.0025, 10.0)
+    assert abs(r["drag_error"]) < 0.07, r
+    assert -0.30 < r["torque_error"] < 0.0, r
+    assert r["box"] == 30 and r["steps"] == 900

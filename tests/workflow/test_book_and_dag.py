@@ -63,7 +63,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
         for ext in ("png", "pdf", "json"):
             assert (figs / f"fig{n:02d}.{ext}").stat().st_size > 0
     meta = json.loads((figs / "fig02.json").read_text())
-    assert meta["rule"] == "figure" and "A" in meta["inputs"] and meta["caption"]
+    assert meta["rule"] == "figure" and "A" in meta["inputs"] and meta["paper_caption"] and meta["note"]
     costs = list(csv.DictReader(open(tmp_path / "smoke" / "costs.csv")))
     assert sorted(r["case"] for r in costs) == ["A", "B", "C"] and all(float(r["ms_per_step"]) > 0 for r in costs)
     rows = list(csv.DictReader(open(tmp_path / "smoke" / "numbers.csv")))

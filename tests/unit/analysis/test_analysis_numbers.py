@@ -1,25 +1,55 @@
-"""analysis/numbers.py: our numbers beside the paper's, the critical interval, what each run cost."""
+"""analysis/numbers.py: our numbers beside the paper's, the critical interval of every sweep, the
+force-exceedance statements, the developed flags, what each run cost."""
 import csv
 
 import pytest
 
-from analysis.numbers import cost_table, critical_interval, numbers_table, write_table
+from analysis.numbers import cost_table, numbers_table, sweeps, write_table
 
 
-def test_numbers_table_and_critical_interval():
-    """Rows pair the paper's values with ours; the critical interval is where the Re 0.12 sweep's
-    solids flow rate rises most between neighbouring Shields numbers."""
-    sweep = {f"S_Re0p12_rr4_th{t}": {"theta": th, "solids_flow_rate": q}
-             for t, th, q in (("0p05", 0.05, 1e-6), ("0p1", 0.10, 2e-6), ("0p15", 0.15, 1e-3), ("0p2", 0.2, 3e-3))}
-    assert critical_interval(sweep) == (0.10, 0.15)
+def _sweep(prefix, re, rr, fluxes, developed=True):
+    return {f"{prefix}_th{i}": {"theta": th, "theta_target": th, "Re_target": re, "density_ratio": rr,
+                                "solids_flow_rate": q, "solids_flow_rate_error": q / 20, "developed": developed,
+                                "not_developed_because": "" if developed else "k_star_drift = 0.4 (limit 0.25)",
+                                "P_Fz_gt_1": 0.0 if th <= 0.1 else 0.05, "P_Fx_gt_1": 0.02}
+            for i, (th, q) in enumerate(fluxes)}
+
+
+def test_numbers_table_and_critical_interval_of_every_sweep():
+    """Rows pair the paper's values with ours; each sweep (by Re and density ratio, Figs. 14 and
+    15) gets its onset interval: a bed immobile to 0.10 and mobile from 0.15 gives the paper's
+    interval, one still immobile at 0.15 gives (0.15, 0.2) there."""
+    q = [(0.05, 1e-6), (0.10, 2e-6), (0.15, 1e-2), (0.2, 3e-2)]
+    late = [(0.05, 1e-6), (0.10, 2e-6), (0.15, 1e-4), (0.2, 3e-2)]
     per_case = {"B": {"Re": 0.122 * 1.1, "theta": 0.204, "k_star_mean": 6.48e-4, "k_star_std": 5.19e-4,
-                      "total_k_star_mean": 0.185, "total_k_star_rms": 0.148, "solids_flow_rate": 0.0326, "z_rms": 0.47},
-                **sweep}
+                      "total_k_star_mean": 0.185, "total_k_star_rms": 0.148, "solids_flow_rate": 0.0326, "z_rms": 0.47,
+                      "developed": False, "not_developed_because": "gamma0_drift = 0.08 (limit 0.05)"},
+                **_sweep("S_Re0p12_rr4", 0.12, 4.0, q), **_sweep("S_Re0p12_rr3", 0.12, 3.0, late, developed=False),
+                **_sweep("R_Re0p6", 0.6, 4.0, q[1:])}
+    assert list(sweeps(per_case)) == [(0.12, 3.0), (0.12, 4.0), (0.6, 4.0)]
     rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case)}
     assert rows[("Re", "B")]["relative_difference"] == pytest.approx(0.1)
     assert rows[("theta", "B")]["relative_difference"] == pytest.approx(0.0)
-    assert rows[("critical_theta_low", "sweep Re 0.12")]["ours"] == 0.10
+    assert rows[("Re", "B")]["developed"] == "no: gamma0_drift = 0.08 (limit 0.05)"
+    lo, hi = rows[("critical_theta_low", "sweep Re 0.12, density ratio 4")], rows[("critical_theta_high", "sweep Re 0.12, density ratio 4")]
+    assert (lo["ours"], hi["ours"]) == (0.10, 0.15) and lo["developed"] == "yes" and "noise floor" in lo["note"]
+    assert rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]["ours"] == 0.15
+    assert rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]["developed"].startswith("no: 4 of 4")
+    assert rows[("critical_theta_high", "sweep Re 0.6, density ratio 4")]["ours"] == 0.15
     assert rows[("Re", "A")]["ours"] is None  # not run: no number, no difference
+
+
+def test_force_exceedance_rows_judge_the_papers_statements():
+    """P(F_z* > 1) "practically zero for theta <= 0.1, significant for theta >= 0.15" (Sec. IV D):
+    the rows carry the bound (config/analysis.yaml) and how to judge it."""
+    per_case = _sweep("S_Re0p12_rr4", 0.12, 4.0, [(0.05, 0.0), (0.10, 0.0), (0.15, 1e-2), (0.2, 3e-2)])
+    rows = {r["quantity"]: r for r in numbers_table(per_case) if r["quantity"].startswith("P_F")}
+    assert rows["P_Fz_gt_1_max_theta_le_0p1"]["ours"] == 0.0 and rows["P_Fz_gt_1_max_theta_le_0p1"]["check"] == "below"
+    assert rows["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] == 0.05 and rows["P_Fz_gt_1_min_theta_ge_0p15"]["check"] == "at_least"
+    assert "keeps to it" in rows["P_Fz_gt_1_min_theta_ge_0p15"]["note"]
+    per_case["S_Re0p12_rr4_th1"]["P_Fz_gt_1"] = 0.2  # theta 0.10: not practically zero
+    bad = {r["quantity"]: r for r in numbers_table(per_case)}["P_Fz_gt_1_max_theta_le_0p1"]
+    assert bad["ours"] == 0.2 and "does NOT keep" in bad["note"]
 
 
 def test_cost_table_and_atomic_csv(tmp_path):

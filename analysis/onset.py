@@ -1,0 +1,77 @@
+"""The onset of bed mobility in a Shields sweep: the critical Shields number's interval.
+
+The paper: "If we would want to identify a critical Shields number in the data set displayed in
+Figure 14, it would be between the second and third data point, i.e., 0.10 < theta_c < 0.15.
+Between theta = 0.10 and theta = 0.15 a fairly clear transition takes place from a virtually
+immobile bed to a bed with a somewhat significant solids flux. More interestingly, the transition
+takes place in the same theta-interval irrespective of the Reynolds number and the density
+ratio" (Sec. IV C). It names no threshold; ours (config/analysis.yaml, `onset`) is a solids flux
+phi'/(gamma0 a^2) above which a bed counts as mobile, and each run's mean flux carries the
+standard error of its block means, so that the interval comes with the points that are surely on
+either side of the threshold and with the sweep's noise floor.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import xarray as xr
+
+from . import bedrun
+
+
+def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
+    """phi'(t): the solids flux phi u_px integrated over z at each sample, per gamma0 a^2 (the
+    time average over the window is bedrun.solids_flow_rate)."""
+    a = float(ds.attrs["a"])
+    dz = float(ds.z[1] - ds.z[0])
+    return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
+
+
+def mean_and_error(series: np.ndarray, blocks: int) -> tuple[float, float]:
+    """Mean of a series and the standard error of that mean from `blocks` contiguous block means
+    (NaN error when the series is shorter than the blocks)."""
+    s = np.asarray(series, dtype=float)
+    if s.size < blocks:
+        return float(s.mean()) if s.size else math.nan, math.nan
+    means = [b.mean() for b in np.array_split(s, blocks)]
+    return float(s.mean()), float(np.std(means, ddof=1) / math.sqrt(blocks))
+
+
+def flux_with_error(ds: xr.Dataset, gamma0: float, blocks: int) -> tuple[float, float]:
+    """The run's mean solids flux over its averaging window and its standard error."""
+    win = bedrun.window(ds).values
+    return mean_and_error(flux_series(ds, gamma0)[win], blocks)
+
+
+def critical_interval(points, threshold: float, sigmas: float) -> dict:
+    """The Shields interval in which a sweep becomes mobile.
+
+    points: (theta, flux, standard error) of each run of the sweep. The onset point is the lowest
+    theta from which on every run's flux exceeds the threshold; the interval is (the theta
+    before it, its theta). `low_sure` / `high_sure` widen it to the nearest runs that are surely
+    immobile (flux + sigmas * error below the threshold) and surely mobile (flux - sigmas * error
+    above it). `noise_floor` is the largest sigmas * error among the runs below the onset: a
+    threshold below it would be decided by noise (then `resolved` is False). None marks an end
+    that the sweep does not reach (mobile from its first run on, or never)."""
+    pts = sorted((float(t), float(f), float(e)) for t, f, e in points if math.isfinite(f) and math.isfinite(t))
+    out = {"low": None, "high": None, "low_sure": None, "high_sure": None, "noise_floor": math.nan,
+           "resolved": False, "n": len(pts)}
+    if len(pts) < 2:
+        return out
+    mobile = [f > threshold for _, f, _ in pts]
+    j = next((i for i in range(len(pts)) if all(mobile[i:])), None)
+    err = [e if math.isfinite(e) else math.inf for _, _, e in pts]
+    below = range(j) if j is not None else range(len(pts))
+    out["noise_floor"] = max((sigmas * err[i] for i in below), default=math.nan)
+    out["resolved"] = bool(out["noise_floor"] < threshold) if below else True
+    if j is None:
+        out["low"] = pts[-1][0]
+        return out
+    out["high"] = pts[j][0]
+    out["low"] = pts[j - 1][0] if j > 0 else None
+    sure_mob = [i for i in range(j, len(pts)) if pts[i][1] - sigmas * err[i] > threshold]
+    sure_imm = [i for i in range(j) if pts[i][1] + sigmas * err[i] < threshold]
+    out["high_sure"] = pts[sure_mob[0]][0] if sure_mob else None
+    out["low_sure"] = pts[sure_imm[-1]][0] if sure_imm else None
+    return out

@@ -1,0 +1,47 @@
+"""How a regenerated number is judged against the paper's: the one rule the regeneration checks
+(test_numbers.py) and their mutation tests (test_judge.py) share.
+
+A row of numbers.csv (analysis/numbers.py) carries `check`:
+- relative: |ours - paper| / |paper| <= tolerance (config/tolerances.yaml, per quantity and profile);
+- below / at_least: the paper states a bound; ours <= paper + tolerance / ours >= paper - tolerance.
+A tolerance of null says the profile cannot support the number (its `unsupported` says why): the
+row is not judged there, and a test says so instead of passing it."""
+from __future__ import annotations
+
+import math
+
+import yaml
+
+from tests.conftest import ROOT
+
+TOL = yaml.safe_load((ROOT / "config" / "tolerances.yaml").read_text())
+
+
+class Unsupported(Exception):
+    pass
+
+
+def value(text) -> float:
+    if text is None or text in ("", "None"):
+        return math.nan
+    return float(text)
+
+
+def judge(row: dict, profile: str, tolerances: dict = TOL) -> tuple[bool, str]:
+    """(passes, what was compared); raises Unsupported where the profile's tolerance is null."""
+    q = row["quantity"]
+    t = tolerances[q]
+    tol = t[profile]
+    if tol is None:
+        raise Unsupported(f"{q} at {profile}: {t.get('unsupported', 'not supported at this profile')}")
+    ours, paper = value(row["ours"]), value(row["paper"])
+    check = row.get("check") or "relative"
+    if not math.isfinite(ours):
+        return False, f"{q} of {row['case']}: no number of ours"
+    if check == "below":
+        return ours <= paper + tol, f"{q} of {row['case']}: ours {ours:.4g} <= {paper:g} + {tol:g} ({t['reason']})"
+    if check == "at_least":
+        return ours >= paper - tol, f"{q} of {row['case']}: ours {ours:.4g} >= {paper:g} - {tol:g} ({t['reason']})"
+    rel = abs(ours - paper) / abs(paper)
+    return rel <= tol, (f"{q} of {row['case']}: ours {ours:.4g}, paper {paper:.4g} ({rel:.0%} against "
+                        f"{tol:.0%}: {t['reason']})")

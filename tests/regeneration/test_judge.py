@@ -1,0 +1,54 @@
+"""Mutation tests of the regeneration checks: numbers of ours that are zero, doubled or of the
+wrong sign must fail at every profile that supports the number, and the paper's own value must
+pass; a bound the paper states must fail when ours lies well on its wrong side. These run by
+default (no workflow results needed): they check the checks, with the tolerances as shipped."""
+import pytest
+
+from analysis.numbers import numbers_table
+from tests.regeneration.judge import TOL, Unsupported, judge
+
+ROWS = numbers_table({})
+PROFILES = ("paper", "quick", "smoke")
+
+
+def _cases():
+    for r in ROWS:
+        for prof in PROFILES:
+            if TOL[r["quantity"]][prof] is not None:
+                yield pytest.param(r, prof, id=f"{r['quantity']}-{r['case']}-{prof}")
+
+
+def _with(row, ours):
+    return {**row, "ours": ours}
+
+
+@pytest.mark.parametrize("row,profile", list(_cases()))
+def test_corrupted_numbers_fail(row, profile):
+    paper = float(row["paper"])
+    if row["check"] == "relative":
+        assert judge(_with(row, paper), profile)[0], "the paper's own value must pass"
+        for name, bad in (("zero", 0.0), ("doubled", 2 * paper), ("sign-flipped", -paper)):
+            ok, what = judge(_with(row, bad), profile)
+            assert not ok, f"a {name} number passes: {what}"
+    elif row["check"] == "below":
+        assert judge(_with(row, 0.0), profile)[0]
+        assert not judge(_with(row, paper + 0.3), profile)[0], "a probability 0.3 above the bound passes"
+    else:
+        assert judge(_with(row, paper + 0.3), profile)[0]
+        assert not judge(_with(row, 0.0), profile)[0], "zero passes a lower bound"
+
+
+def test_a_missing_number_fails_and_an_unsupported_one_says_why():
+    row = next(r for r in ROWS if r["check"] == "relative")
+    assert not judge(_with(row, None), "paper")[0]
+    tol = {row["quantity"]: {"paper": 0.1, "quick": None, "smoke": None, "reason": "r", "unsupported": "too short"}}
+    with pytest.raises(Unsupported, match="too short"):
+        judge(_with(row, 1.0), "quick", tol)
+
+
+def test_end_to_end_a_zero_kinetic_energy_fails():
+    """From the per-case numbers on: a case B whose k* came out zero fails its Fig. 6 row."""
+    (row,) = [r for r in numbers_table({"B": {"k_star_mean": 0.0}}) if (r["quantity"], r["case"]) == ("k_star_mean", "B")]
+    for prof in PROFILES:
+        if TOL["k_star_mean"][prof] is not None:
+            assert not judge(row, prof)[0]
