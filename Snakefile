@@ -21,8 +21,8 @@ configfile: "config/workflow.yaml"
 validate(config, "config/schema/workflow.schema.yaml")
 
 from analysis.figures import FIGURES
-from solver.cases import case_scene, get, load_cases, load_profiles, run_steps
-from solver.config.schema import default_of, validate_structure
+from solver.cases import case_scene, get, load_cases, load_profiles, run_steps, scaled_window_steps
+from solver.config.schema import default_of, validate_structure, validated_file
 from solver.errors import SceneError
 from solver.scene import scene_info
 
@@ -89,7 +89,7 @@ def case_checkpoints(wildcards):
     return f"--set checkpoint.interval={n} --time-budget {0.7 * 60 * config['job_minutes']:.0f}"
 
 
-localrules: figures, all, validation, analyse, figure, numbers, book, book_methods
+localrules: figures, all, validation, analyse, figure, numbers, trade, book, book_methods
 CASES = load_cases()
 if config.get("cases"):
     # a subset: the figures whose cases it holds, and their numbers
@@ -136,6 +136,26 @@ def figure_args(wildcards, input):
     return " ".join(f"{c}={p}" for c, p in input.items() if c in FIGURES[int(wildcards.nn)].CASES)
 
 
+TRADE = validated_file(Path("config/trade.yaml"), "trade.schema.yaml")
+
+
+def trade_dataset(variant: str) -> str:
+    """A trade variant's dataset: the profile's own case run when the variant changes nothing."""
+    v = TRADE["variants"][variant]
+    if not v.get("set") and not v.get("window_factor"):
+        return f"{R}/{v['profile']}/cases/{TRADE['case']}.nc"
+    return f"{R}/trade/{variant}.nc"
+
+
+def trade_overrides(wildcards) -> str:
+    v = TRADE["variants"][wildcards.variant]
+    sets = list(v.get("set", []))
+    if v.get("window_factor"):
+        steps = scaled_window_steps(load_cases()[TRADE["case"]], PROFILES[v["profile"]], v["window_factor"])
+        sets.append(f"run.steps={steps}")
+    return " ".join(f"--set {s}" for s in sets)
+
+
 FIGURE_FILES = [f"{R}/{PROFILE}/figures/fig{n:02d}.png" for n, m in sorted(FIGURES.items())
                 if all(c in CASES for c in m.CASES)]
 NUMBER_CASES = sorted({RUN[c] for c in CASES})
@@ -155,6 +175,7 @@ rule all:
     input:
         FIGURE_FILES,
         f"{R}/{PROFILE}/numbers.csv",
+        f"{R}/trade/trade.csv",
         BOOK,
 
 
@@ -265,6 +286,44 @@ rule numbers:
         "python -m analysis numbers {input.per_case} -o {output.numbers} --costs {output.costs} > {log} 2>&1"
 
 
+rule trade_case:
+    # a trade variant that changes its profile's case run (config/trade.yaml)
+    input:
+        CASE_CONFIG,
+        "config/trade.yaml",
+        bed=lambda w: f"{R}/{TRADE['variants'][w.variant]['profile']}/beds/{BEDS[TRADE['case']]}.nc",
+        src=SOLVER_SRC,
+    output:
+        R + "/trade/{variant}.nc",
+    log:
+        R + "/logs/trade_{variant}.log",
+    threads: THREADS
+    params:
+        case=TRADE["case"],
+        profile=lambda w: TRADE["variants"][w.variant]["profile"],
+        sets=trade_overrides,
+    shell:
+        "python -m solver case {params.case} --profile {params.profile} --bed {input.bed} -o {output} "
+        "--no-progress {params.sets} >> {log} 2>&1"
+
+
+rule trade:
+    # speed against accuracy on the paper's observables: one table and one plot (book results page)
+    input:
+        datasets=[trade_dataset(v) for v in TRADE["variants"]],
+        trade="config/trade.yaml",
+        src=ANALYSIS_SRC,
+    output:
+        table=f"{R}/trade/trade.csv",
+        figure=f"{R}/trade/trade.png",
+    params:
+        args=" ".join(f"{v}={trade_dataset(v)}" for v in TRADE["variants"]),
+    log:
+        f"{R}/logs/trade.log",
+    shell:
+        "python -m analysis trade {params.args} -o {output.table} --figure {output.figure} > {log} 2>&1"
+
+
 rule book:
     # the results page shows this profile's figures and numbers: they are its inputs, so the book
     # is built after the cases, never beside them
@@ -273,6 +332,7 @@ rule book:
         src=SOLVER_SRC,
         figures=FIGURE_FILES,
         numbers=f"{R}/{PROFILE}/numbers.csv",
+        trade=f"{R}/trade/trade.csv",
     output:
         BOOK,
     params:

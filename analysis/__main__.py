@@ -1,4 +1,5 @@
-"""python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]"""
+"""python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]
+| trade VARIANT=DATASET... -o trade.csv --figure trade.png"""
 import argparse
 import sys
 
@@ -20,7 +21,13 @@ def main(argv=None) -> int:
     n.add_argument("inputs", nargs="+", help="per-case JSON files (named CASE.json)")
     n.add_argument("-o", "--output", required=True)
     n.add_argument("--costs", help="also write what each run cost (steps, wall time, ms per step, MLUPS) as CSV")
+    t = sub.add_parser("trade", help="speed against accuracy: one case at each rung and variant (config/trade.yaml)")
+    t.add_argument("inputs", nargs="+", metavar="VARIANT=DATASET")
+    t.add_argument("-o", "--output", required=True)
+    t.add_argument("--figure", help="also draw the error against the cost (PNG)")
     args = p.parse_args(argv)
+    if args.command == "trade":
+        return _trade(args)
     if args.command == "case":
         with xr.open_dataset(args.dataset) as ds:
             ds = require(ds.load(), what=args.dataset)
@@ -30,6 +37,22 @@ def main(argv=None) -> int:
     write_table(numbers_table(per_case), args.output)
     if args.costs:
         write_table(cost_table(per_case), args.costs)
+    return 0
+
+
+def _trade(args) -> int:
+    from .trade import trade_figure, trade_table
+
+    data, case = {}, None
+    for spec in args.inputs:
+        variant, path = spec.split("=", 1)
+        with xr.open_dataset(path) as ds:
+            data[variant] = require(ds.load(), what=path)
+        case = case or data[variant].attrs.get("case")
+    rows = trade_table(data, case)
+    write_table(rows, args.output)
+    if args.figure:
+        trade_figure(rows, args.figure)
     return 0
 
 

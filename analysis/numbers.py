@@ -46,7 +46,7 @@ def case_numbers(ds: xr.Dataset) -> dict:
         # the developed-flow criterion the run recorded (ours; solver/contract/measures.py::development)
         "developed": bool(ds.attrs.get("developed", 0)), "not_developed_because": ds.attrs.get("not_developed_because", ""),
         **{k: float(ds[k]) for k in ("profile_residual", "gamma0_drift", "bed_height_drift", "k_star_drift") if k in ds},
-        "solids_flow_rate_error": flux_err,
+        "solids_flow_rate_stderr": flux_err,
         "gamma0": s["gamma0"], "Re": s["Re"], "theta": s["theta"], "k_star_mean": k["mean"], "k_star_std": k["std"], "n_p": k["n_p"],
         "total_k_star_mean": k["total_mean"], "total_k_star_rms": float(k["n_p"] * k["std"]),
         "bed_height": b["bed_height"], "z_rms": b["z_rms"],
@@ -103,7 +103,7 @@ def onset_intervals(per_case: dict) -> dict:
         # the sweep's grid of target theta: "between the second and third data point" (Sec. IV C)
         # names grid points; the measured theta of each run is within a few % of its target
         pts = [(per_case[n].get("theta_target", per_case[n].get("theta")), per_case[n]["solids_flow_rate"],
-                per_case[n].get("solids_flow_rate_error", math.nan)) for n in names]
+                per_case[n].get("solids_flow_rate_stderr", math.nan)) for n in names]
         out[key] = {**onset.critical_interval(pts, cfg["flux_threshold"], cfg["sigmas"]), "cases": names}
     return out
 
@@ -127,7 +127,7 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
         rows.append(_row("total_k_star_mean", c, v["mean"], get(c, "total_k_star_mean"), "Fig. 7 caption", dev(c)))
         rows.append(_row("total_k_star_rms", c, v["rms"], get(c, "total_k_star_rms"), "Fig. 7 caption", dev(c)))
     for c, v in P["figure8_solids_flow_rate_per_width_gamma0_a2"].items():
-        err = get(c, "solids_flow_rate_error")
+        err = get(c, "solids_flow_rate_stderr")
         rows.append(_row("solids_flow_rate", c, v, get(c, "solids_flow_rate"), "Sec. IV B text (Fig. 8)", dev(c),
                          f"standard error {err:.2g} (ours)" if err is not None and math.isfinite(err) else ""))
     for c, v in P["bed_roughness_zrms_over_a"].items():

@@ -98,6 +98,14 @@ def run_steps(case: dict, prof: dict) -> tuple[int, int]:
     return interval * int(math.ceil(steps / interval)), interval
 
 
+def scaled_window_steps(case: dict, prof: dict, factor: float) -> int:
+    """Steps of a run whose averaging window is `factor` times the profile's (run_window), in
+    whole sampling intervals of the profile's run (config/trade.yaml's window_factor)."""
+    start, end = run_window(case, prof)
+    _, interval = run_steps(case, prof)
+    return interval * int(math.ceil((start + factor * (end - start)) / interval))
+
+
 def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: float) -> dict:
     """The scene of a case at a profile, on the bed dataset at bed_path whose bed height (mean
     centre height of the top spheres, in radii) is bed_height."""

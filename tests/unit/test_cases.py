@@ -67,3 +67,16 @@ def test_run_length_holds_in_both_time_scales():
     assert cases["S_Re0p04_rr4_th0p2"]["Re"] == 0.04
     assert slow["diagnostics"]["average_from"] == pytest.approx(3 / g, abs=1)
     assert 6 / g <= slow["run"]["steps"] < 6 / g + slow["output"]["interval"]
+
+
+def test_a_trade_variant_doubles_the_averaging_window():
+    """config/trade.yaml's window_factor: case B at quick averages from 30 a^2/nu (2700 steps)
+    over 3/gamma (2250 steps); twice the window is 2700 + 4500 steps, in whole sampling intervals."""
+    from solver.cases import run_steps, run_window, scaled_window_steps
+
+    c, prof = load_cases()["B"], load_profiles()["quick"]
+    start, end = run_window(c, prof)
+    assert (round(start), round(end)) == (2700, 4950)
+    steps = scaled_window_steps(c, prof, 2.0)
+    interval = run_steps(c, prof)[1]
+    assert steps % interval == 0 and 7200 <= steps < 7200 + interval

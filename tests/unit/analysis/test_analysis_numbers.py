@@ -9,7 +9,7 @@ from analysis.numbers import cost_table, numbers_table, sweeps, write_table
 
 def _sweep(prefix, re, rr, fluxes, developed=True):
     return {f"{prefix}_th{i}": {"theta": th, "theta_target": th, "Re_target": re, "density_ratio": rr,
-                                "solids_flow_rate": q, "solids_flow_rate_error": q / 20, "developed": developed,
+                                "solids_flow_rate": q, "solids_flow_rate_stderr": q / 20, "developed": developed,
                                 "not_developed_because": "" if developed else "k_star_drift = 0.4 (limit 0.25)",
                                 "P_Fz_gt_1": 0.0 if th <= 0.1 else 0.05, "P_Fx_gt_1": 0.02}
             for i, (th, q) in enumerate(fluxes)}

@@ -1,0 +1,71 @@
+"""Speed against accuracy on the paper's own observables: one case (config/trade.yaml) at each
+rung and variant, its Re, theta, <k_p*>, bed height and solids flux beside the paper's values,
+and what the run cost. Reads the datasets only (each knows its scene, steps and wall time)."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import xarray as xr
+import yaml
+
+from solver.contract.measures import scene_of
+
+from .numbers import PAPER, case_numbers
+
+OBSERVABLES = ("Re", "theta", "k_star_mean", "bed_height", "solids_flow_rate")
+
+
+def paper_values(case: str, paper_path: Path = PAPER) -> dict:
+    """The paper's numbers of the case for the observables it publishes (None where it does not:
+    the bed height is drawn in Fig. 5, not stated)."""
+    P = yaml.safe_load(Path(paper_path).read_text())
+    c = P["cases"].get(case, {})
+    return {"Re": c.get("Re"), "theta": c.get("theta"),
+            "k_star_mean": P["figure6_kinetic_energy"].get(case, {}).get("mean")
+            if isinstance(P["figure6_kinetic_energy"].get(case), dict) else None,
+            "bed_height": None,
+            "solids_flow_rate": P["figure8_solids_flow_rate_per_width_gamma0_a2"].get(case)}
+
+
+def trade_row(variant: str, ds: xr.Dataset, paper: dict) -> dict:
+    n = case_numbers(ds)
+    sc = scene_of(ds)
+    ibm = sc["particles"]["ibm"]
+    row = {"variant": variant, "profile": n["profile"], "a": float(ds.attrs["a"]), "dtype": ds.attrs["dtype"],
+           "forcing": f"{ibm['iterations']} pass(es), {ibm['scaling']}", "steps": n["steps"],
+           "run_gamma0_t": n["run_gamma0_t"], "run_viscous_t": n["run_viscous_t"],
+           "wall_time_s": n["wall_time_s"], "developed": n["developed"]}
+    for q in OBSERVABLES:
+        ours, ref = n[q], paper.get(q)
+        row[q] = ours
+        row[f"{q}_vs_paper"] = (ours - ref) / ref if ref and math.isfinite(ours) else float("nan")
+    return row
+
+
+def trade_table(datasets: dict, case: str) -> list[dict]:
+    """{variant: dataset} -> rows, cheapest first."""
+    paper = paper_values(case)
+    rows = [trade_row(v, ds, paper) for v, ds in datasets.items()]
+    return sorted(rows, key=lambda r: r["wall_time_s"])
+
+
+def trade_figure(rows: list[dict], path) -> None:
+    """|relative error| of each published observable against the run's wall time, log-log."""
+    from solver.contract.files import atomic_write
+
+    from . import style
+
+    plt = style.apply()
+    fig, ax = plt.subplots(figsize=(5.2, 3.6))
+    for k, q in enumerate(q for q in OBSERVABLES if any(math.isfinite(r[f"{q}_vs_paper"]) for r in rows)):
+        pts = [(r["wall_time_s"], abs(r[f"{q}_vs_paper"]), r["variant"]) for r in rows if math.isfinite(r[f"{q}_vs_paper"])]
+        ax.plot([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], "o-", color=f"C{k}", label=q)
+    for r in rows:
+        ax.annotate(r["variant"], (r["wall_time_s"], 1.2e-4), fontsize=5, rotation=90, ha="center", va="bottom")
+    ax.set_xscale("log"); ax.set_yscale("log")
+    ax.set_xlabel("wall time of the run (s, this machine)"); ax.set_ylabel("|ours - paper| / paper")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    atomic_write(str(path), lambda tmp: fig.savefig(tmp, format="png"))
+    plt.close(fig)
