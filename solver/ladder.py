@@ -114,10 +114,7 @@ def wall_errors(profiles: dict, measure: dict | None = None, variants: bool = Tr
 
 
 def format_wall_rows(rows: list[dict]) -> str:
-    return "\n".join(_text_table([
-        ("rung", 14, lambda r: r["rung"]), ("a", 4, lambda r: f"{r['a']:.0f}"),
-        ("iter", 4, lambda r: f"{r['iterations']}"),
-        ("scaling", 12, lambda r: "none" if r["scaling"] == "none" else f"{r['scaling']} {r['fraction']:g}"),
+    return "\n".join(_text_table([*RUNG_COLUMNS,
         ("box", 4, lambda r: f"{r['box']}"), ("drag error", 11, lambda r: f"{100 * r['drag_error']:+.2f}%"),
         ("torque error", 13, lambda r: f"{100 * r['torque_error']:+.2f}%"),
         ("drift", 7, lambda r: f"{100 * r['drag_drift']:+.2f}%"), ("wall s", 7, lambda r: f"{r['wall_s']:.0f}")], rows))
@@ -136,6 +133,13 @@ def rung_errors(profiles: dict, measure: dict | None = None, variants: bool = Tr
     return rows
 
 
+RUNG_COLUMNS = (  # what names a rung's numerics in the ladder's tables
+    ("rung", 14, lambda r: r["rung"]), ("a", 4, lambda r: f"{r['a']:.0f}"),
+    ("iter", 4, lambda r: f"{r['iterations']}"),
+    ("scaling", 12, lambda r: "none" if r["scaling"] == "none" else f"{r['scaling']} {r['fraction']:g}"),
+)
+
+
 def _text_table(columns, rows) -> list[str]:
     """Fixed-width text table: columns are (title, width, format of one row)."""
     lines = [" ".join(f"{t:>{w}s}" if i else f"{t:{w}s}" for i, (t, w, _) in enumerate(columns))]
@@ -145,10 +149,7 @@ def _text_table(columns, rows) -> list[str]:
 
 
 def format_rows(rows: list[dict]) -> str:
-    return "\n".join(_text_table([
-        ("rung", 14, lambda r: r["rung"]), ("a", 4, lambda r: f"{r['a']:.0f}"),
-        ("iter", 4, lambda r: f"{r['iterations']}"),
-        ("scaling", 12, lambda r: "none" if r["scaling"] == "none" else f"{r['scaling']} {r['fraction']:g}"),
+    return "\n".join(_text_table([*RUNG_COLUMNS,
         ("L", 4, lambda r: f"{r['L']}"),
         ("phi", 6, lambda r: f"{r['phi']:.3f}"), ("drag error", 11, lambda r: f"{100 * r['drag_error']:+.2f}%"),
         ("residual/U", 11, lambda r: f"{100 * r['residual_over_U']:.1f}%")], rows))
