@@ -2,6 +2,20 @@
 # command stored with each entry. Lattice units.
 entries:
 - kernel: roma3
+  dtype: float32
+  nu: 0.1
+  a_g: 2.461857380495547
+  a: 3.000009328467077
+  L: 12
+  iterations: 1
+  spacing: 0.7
+  scaling: row_sum
+  fraction: 0.9
+  steps: 1011
+  residual_over_U: 0.03175656836103896
+  command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float32
+    --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
+- kernel: roma3
   dtype: float64
   nu: 0.1
   a_g: 2.550797689047806

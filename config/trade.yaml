@@ -13,3 +13,6 @@ variants:
   quick_window2:                # twice quick's averaging window
     profile: quick
     window_factor: 2.0
+  quick_float32:                # single-precision populations (calibrated at float32 too)
+    profile: quick
+    set: [fluid.dtype=float32]
