@@ -19,6 +19,7 @@ from solver.contract.files import write_csv
 from . import bedrun, onset, settings
 
 PAPER = Path(__file__).resolve().parent.parent / "config" / "paper_numbers.yaml"
+CASES = Path(__file__).resolve().parent.parent / "config" / "cases.yaml"  # names the members of each sweep
 
 
 def case_numbers(ds: xr.Dataset) -> dict:
@@ -95,11 +96,29 @@ def sweeps(per_case: dict) -> dict:
     return {k: sorted(v, key=lambda n: per_case[n]["theta_target"]) for k, v in sorted(groups.items()) if len(v) >= 3}
 
 
-def onset_intervals(per_case: dict) -> dict:
-    """The critical-Shields interval of every sweep (analysis/onset.py), by (Re, density ratio)."""
+def sweep_members(name: str, all_cases) -> list[str]:
+    """Every case of config/cases.yaml in the sweep that `name` belongs to, by the catalogue's
+    naming: S_Re<Re>_rr<rho>_th<theta> (Fig. 14) share all but the theta, R_th<theta>_Re<Re>
+    (Fig. 15) share the Re."""
+    if name.startswith("S_"):
+        prefix = name[:name.rindex("_th") + 3]
+        return [n for n in all_cases if n.startswith(prefix)]
+    suffix = name[name.rindex("_Re"):]
+    return [n for n in all_cases if n.startswith("R_") and n.endswith(suffix)]
+
+
+def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
+    """The critical-Shields interval of every sweep (analysis/onset.py), by (Re, density ratio);
+    a sweep some of whose runs are not in the run is reported with them as `missing` and no
+    interval (an onset read off part of a sweep would be an artefact of what ran)."""
     cfg = settings.load()["onset"]
+    all_cases = list(yaml.safe_load(Path(cases_path).read_text())["cases"])
     out = {}
     for key, names in sweeps(per_case).items():
+        missing = sorted(set().union(*(sweep_members(n, all_cases) for n in names)) - set(per_case))
+        if missing:
+            out[key] = {"low": None, "high": None, "missing": missing, "cases": names, "n": len(names)}
+            continue
         # the sweep's grid of target theta: "between the second and third data point" (Sec. IV C)
         # names grid points; the measured theta of each run is within a few % of its target
         pts = [(per_case[n].get("theta_target", per_case[n].get("theta")), per_case[n]["solids_flow_rate"],
@@ -108,7 +127,7 @@ def onset_intervals(per_case: dict) -> dict:
     return out
 
 
-def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
+def numbers_table(per_case: dict, paper_path: Path = PAPER, cases_path: Path = CASES) -> list[dict]:
     """Rows for every published number we can regenerate from the per-case numbers, each with
     whether the runs behind it were developed (ours) and a note."""
     P = yaml.safe_load(Path(paper_path).read_text())
@@ -146,25 +165,30 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER) -> list[dict]:
     ratio = get(a, "solids_flow_rate") / get(b, "solids_flow_rate") if get(a, "solids_flow_rate") and get(b, "solids_flow_rate") else None
     rows.append(_row("flux_ratio_theta_0p8_Re_0p37_over_Re_0p04", "sweep", sw["flux_ratio_theta_0p8_Re_0p37_over_Re_0p04"],
                      ratio, "Sec. IV C text (Fig. 14)", dev(a, b)))
-    rows += onset_rows(per_case, sw["critical_interval"])
+    rows += onset_rows(per_case, sw["critical_interval"], cases_path)
     rows += exceedance_rows(per_case, P["forces"])
     return rows
 
 
-def onset_rows(per_case: dict, paper_interval) -> list[dict]:
+def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list[dict]:
     """The critical-Shields interval of every sweep beside the paper's 0.10 < theta_c < 0.15,
     which it finds "irrespective of the Reynolds number and the density ratio" (Sec. IV C);
     a sweep that is not in the run gives a row with no value, so that the table's rows do not
     depend on what ran."""
     cfg = settings.load()["onset"]
-    found = onset_intervals(per_case)
+    found = onset_intervals(per_case, cases_path)
     keys = sorted(set(found) | {(0.12, 4.0)})
     rows = []
     for key in keys:
         r = found.get(key, {})
         label = f"sweep Re {key[0]:g}, density ratio {key[1]:g}"
         note = ""
-        if r:
+        if r.get("missing"):
+            note = f"incomplete sweep ({r['n']} runs): not run {', '.join(r['missing'])}"
+        elif r and r["low"] is None and r["high"] is not None:
+            note = (f"mobile from the sweep's first run on (theta {_g(r['high'])}): the onset lies below the sweep; "
+                    f"threshold {cfg['flux_threshold']:g} (ours); {r['n']} runs")
+        elif r:
             sure = f"surely immobile up to {_g(r['low_sure'])}, surely mobile from {_g(r['high_sure'])}"
             note = (f"threshold {cfg['flux_threshold']:g} (ours), noise floor {r['noise_floor']:.2g}"
                     f"{'' if r['resolved'] else ' (above the threshold: unresolved)'}; {sure}; {r['n']} runs")

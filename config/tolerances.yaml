@@ -1,106 +1,120 @@
-# Tolerances of the regeneration checks (tests/regeneration/test_numbers.py): the relative
-# difference |ours - paper| / paper allowed per published quantity and profile, with the reason.
-# The paper puts the spread between bed realizations at about 15% for the kinetic energy (B vs
-# B2, Fig. 6); a profile adds its own error: `quick` runs 6/gamma instead of 300/gamma at a = 3
-# (the bed is not stationary and the kinetic energy still grows), `smoke` 1/gamma.
+# Tolerances of the regeneration checks (tests/regeneration/judge.py, test_numbers.py): per
+# published quantity and profile, the relative difference |ours - paper| / paper allowed (for
+# the P rows, the absolute slack on the paper's bound), with the reason. null: the profile
+# cannot support the number (`unsupported` says why, with what was measured); it is then not
+# judged there. Every tolerance is below 1, so that a zero, doubled or sign-flipped number fails
+# (tests/regeneration/test_judge.py). Measured at quick: the regenerated quick run of
+# 2026-12-15 (41 of its 52 runs; numbers.csv and the closing note of that stop). The paper's own
+# spread between bed realizations: 15% in <k_p*> (B vs B2, Fig. 6), 20% in z_rms (0.47-0.57).
 Re:
   paper: 0.10
-  quick: 0.15
+  quick: 0.10
   smoke: 0.30
-  reason: gamma0 is fitted above a bed whose height varies between realizations (B, B+, B- differ by 10%)
+  reason: >
+    gamma0 is fitted above a bed whose height varies between realizations (the paper's B, B+, B-
+    differ by 10%); measured at quick: within 4.4% for A, B, C, B+ and 7.7% for B-, whose paper
+    value (0.131) comes from a thinner bed under the same wall speed while our B- moves the top
+    wall with the layer
 theta:
   paper: 0.10
-  quick: 0.15
+  quick: 0.10
   smoke: 0.30
-  reason: as Re (theta is proportional to the measured gamma0)
+  reason: as Re (theta is proportional to the measured gamma0); measured at quick within 1.4% (A, B, C, B+) and 7.6% (B-)
 k_star_mean:
   paper: 0.35
-  quick: 0.95
+  quick: null
   smoke: null
-  reason: >
-    15% between bed realizations (Fig. 6), twice for two runs. quick and smoke runs end (6/gamma, 1/gamma)
-    before the bed moves as it will (measured at quick: 3-36% of the paper's k*), so there the check only
-    catches values above twice the paper's
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  reason: 15% between bed realizations (Fig. 6), twice for two runs
+  unsupported: >
+    a quick run ends while the bed's k* still grows (k_star_drift 0.8-1.1 over the window in every
+    Re 0.12 run, limit 0.25): measured 30% (B) and 11% (B2) of the paper's
 k_star_std:
   paper: 0.35
-  quick: 0.95
+  quick: null
   smoke: null
   reason: as k_star_mean
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: as k_star_mean (measured 22% and 1% of the paper's)
 total_k_star_mean:
   paper: 0.35
-  quick: 0.95
+  quick: null
   smoke: null
   reason: as k_star_mean
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
 total_k_star_rms:
   paper: 0.35
-  quick: 0.95
+  quick: null
   smoke: null
   reason: as k_star_mean
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: as k_star_mean (measured 8-22% of the paper's)
 solids_flow_rate:
   paper: 0.30
-  quick: 0.9
+  quick: 0.6
   smoke: null
-  reason: the flux follows the mobile top layer, as variable as the kinetic energy
+  reason: >
+    the flux follows the mobile top layer, as variable as the kinetic energy; measured at quick:
+    28% (B), 38% (B+) and 51% (B-) low, from beds that have not settled (creep and entrainment of a
+    fresh bed, 6.7/gamma0 into the run)
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 z_rms:
   paper: 0.20
-  quick: 0.30
+  quick: 0.20
   smoke: 0.40
-  reason: the roughness of a 44-sphere top layer varies by ~20% between the paper's beds (0.47-0.57)
+  reason: >
+    the roughness of a 44-sphere top layer varies by ~20% between the paper's beds (0.47-0.57);
+    measured at quick: -1% (B), +3.5% (B+), -14% (B-)
 mean_ux_over_Us:
   paper: 0.30
-  quick: 0.9
+  quick: null
   smoke: null
   reason: the mean of a wide PDF over few moving spheres; the paper itself quotes 0.31 against the experiment's 0.32
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: >
+    at quick the spheres above the cut-off are mostly creeping ones of a bed still setting
+    (measured 0.051 U_s against the paper's 0.31, k_star_drift 1.1)
 halving_cutoff_lowers_mean_by:
   paper: 0.5
-  quick: 0.95
+  quick: null
   smoke: null
-  reason: >
-    a difference of two means of the same PDF. At quick and smoke the runs end (6/gamma, 1/gamma)
-    before the bed moves: most mobile spheres creep at velocities near the cut-off (0.02 U_s), so
-    halving it admits many more of them and lowers the mean by about twice the paper's 20%
-    (measured at quick: 42%); there the check only catches a mean that the cut-off dominates
-    entirely (a drop above 60%)
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  reason: a difference of two means of the same PDF
+  unsupported: as mean_ux_over_Us (halving the cut-off lowers the quick mean by 42%, the paper's 20%)
 flux_ratio_theta_0p8_Re_0p37_over_Re_0p04:
   paper: 0.5
-  quick: 0.95
+  quick: null
   smoke: null
   reason: a ratio of two fluxes, each as variable as solids_flow_rate
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: >
+    at quick the Re 0.04 run lasts 6/gamma0 and the Re 0.37 run 17/gamma0, neither with a
+    stationary bed: measured ratio 1.35 against the paper's 5
 critical_theta_low:
   paper: 0.01
-  quick: 0.5
+  quick: null
   smoke: null
   reason: at paper fidelity the transition must fall in the same interval of the sweep's theta values
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: >
+    every quick sweep is mobile from its first run (theta 0.05) on: the creep flux of a bed that has
+    not settled (0.009 at theta 0.05, 0.015 at 0.10, Re 0.12) is 3-5 times the mobility threshold
 critical_theta_high:
   paper: 0.01
-  quick: 0.5
+  quick: null
   smoke: null
   reason: as critical_theta_low
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: as critical_theta_low
 P_Fz_gt_1_max_theta_le_0p1:
   paper: 0.0
   quick: 0.0
   smoke: null
-  reason: the paper's statement as a bound (config/analysis.yaml, exceedance.practically_zero), no slack
+  reason: the paper's statement as a bound (config/analysis.yaml, exceedance.practically_zero), no slack; measured at quick 0
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 P_Fz_gt_1_min_theta_ge_0p15:
   paper: 0.0
-  quick: 0.0
+  quick: null
   smoke: null
   reason: as P_Fz_gt_1_max_theta_le_0p1
-  unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
+  unsupported: >
+    at quick P(F_z* > 1) is 0 at theta 0.15 and 0.20 and reaches 0.01 only at 0.64 (measured;
+    the top-layer force PDFs of beds that have not settled)
 P_Fx_gt_1_min_theta_ge_0p1:
   paper: 0.0
   quick: 0.0
   smoke: null
-  reason: as P_Fz_gt_1_max_theta_le_0p1
+  reason: as P_Fz_gt_1_max_theta_le_0p1; measured at quick 0.011 at theta 0.10, 0.05-0.65 above
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)

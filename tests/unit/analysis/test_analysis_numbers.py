@@ -3,6 +3,7 @@ force-exceedance statements, the developed flags, what each run cost."""
 import csv
 
 import pytest
+import yaml
 
 from analysis.numbers import cost_table, numbers_table, sweeps, write_table
 
@@ -15,7 +16,13 @@ def _sweep(prefix, re, rr, fluxes, developed=True):
             for i, (th, q) in enumerate(fluxes)}
 
 
-def test_numbers_table_and_critical_interval_of_every_sweep():
+def _catalogue(tmp_path, per_case, extra=()):
+    f = tmp_path / "cases.yaml"
+    f.write_text(yaml.safe_dump({"cases": {n: {} for n in [*per_case, *extra]}}))
+    return f
+
+
+def test_numbers_table_and_critical_interval_of_every_sweep(tmp_path):
     """Rows pair the paper's values with ours; each sweep (by Re and density ratio, Figs. 14 and
     15) gets its onset interval: a bed immobile to 0.10 and mobile from 0.15 gives the paper's
     interval, one still immobile at 0.15 gives (0.15, 0.2) there."""
@@ -27,7 +34,7 @@ def test_numbers_table_and_critical_interval_of_every_sweep():
                 **_sweep("S_Re0p12_rr4", 0.12, 4.0, q), **_sweep("S_Re0p12_rr3", 0.12, 3.0, late, developed=False),
                 **_sweep("R_Re0p6", 0.6, 4.0, q[1:])}
     assert list(sweeps(per_case)) == [(0.12, 3.0), (0.12, 4.0), (0.6, 4.0)]
-    rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case)}
+    rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case, cases_path=_catalogue(tmp_path, per_case))}
     assert rows[("Re", "B")]["relative_difference"] == pytest.approx(0.1)
     assert rows[("theta", "B")]["relative_difference"] == pytest.approx(0.0)
     assert rows[("Re", "B")]["developed"] == "no: gamma0_drift = 0.08 (limit 0.05)"
@@ -37,6 +44,10 @@ def test_numbers_table_and_critical_interval_of_every_sweep():
     assert rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]["developed"].startswith("no: 4 of 4")
     assert rows[("critical_theta_high", "sweep Re 0.6, density ratio 4")]["ours"] == 0.15
     assert rows[("Re", "A")]["ours"] is None  # not run: no number, no difference
+    # a sweep with a run missing gives no interval, and says which is missing
+    part = numbers_table(per_case, cases_path=_catalogue(tmp_path, per_case, ["S_Re0p12_rr4_th9"]))
+    (lo,) = [r for r in part if (r["quantity"], r["case"]) == ("critical_theta_low", "sweep Re 0.12, density ratio 4")]
+    assert lo["ours"] is None and "not run S_Re0p12_rr4_th9" in lo["note"]
 
 
 def test_force_exceedance_rows_judge_the_papers_statements():
