@@ -75,12 +75,19 @@ def mean_profiles(ds: xr.Dataset, win=None, phi_min: float = 0.025) -> dict:
     return out
 
 
-def solids_flow_rate(ds: xr.Dataset, gamma0: float, win=None) -> float:
-    """phi' = integral of phi u_px over z, per unit width, in units of gamma0 a^2 (Fig. 8, 14)."""
+def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
+    """phi'(t): the solids flux phi u_px integrated over z at each sample, per unit width, in
+    units of gamma0 a^2 (Figs. 8, 14)."""
     a = float(ds.attrs["a"])
-    prof = mean_profiles(ds, win)
     dz = float(ds.z[1] - ds.z[0])
-    return float(prof["solids_flux"].sum() * dz / (gamma0 * a * a))
+    return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
+
+
+def solids_flow_rate(ds: xr.Dataset, gamma0: float, win=None) -> float:
+    """phi' = integral of phi u_px over z, per unit width, in units of gamma0 a^2 (Fig. 8, 14):
+    the time average of flux_series over the window."""
+    win = window(ds) if win is None else win
+    return float(flux_series(ds, gamma0)[win.values].mean())
 
 
 def stokes_velocity(g: float, density_ratio: float, a: float, nu: float) -> float:
@@ -114,12 +121,17 @@ def force_window(ds: xr.Dataset) -> xr.DataArray:
     return window(ds) & (ds.time >= start)
 
 
+def net_weight(ds: xr.Dataset) -> float:
+    """(4/3) pi a^3 (rho_p - rho) g, a sphere's weight less its buoyancy (rho = 1; Fig. 18's scale)."""
+    a = float(ds.attrs["a"])
+    p = scene(ds)["particles"]
+    return 4.0 / 3.0 * np.pi * a**3 * (p["density_ratio"] - 1.0) * float(np.linalg.norm(p["gravity"]))
+
+
 def force_star(ds: xr.Dataset, win=None) -> np.ndarray:
     """F* = F_h / ((4/3) pi a^3 (rho_p - rho) g) of the n_top highest spheres at each sampled
     time in the window (default: force_window), shape (samples * n_top, 3) (Figs. 17, 18)."""
-    a = float(ds.attrs["a"])
-    p = scene(ds)["particles"]
-    weight = 4.0 / 3.0 * np.pi * a**3 * (p["density_ratio"] - 1.0) * float(np.linalg.norm(p["gravity"]))
+    weight = net_weight(ds)
     win = force_window(ds) if win is None else win
     z = ds.position.sel(component="z").values[win.values]
     F = ds.force.values[win.values]

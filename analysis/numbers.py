@@ -51,7 +51,7 @@ def case_numbers(ds: xr.Dataset) -> dict:
         "gamma0": s["gamma0"], "Re": s["Re"], "theta": s["theta"], "k_star_mean": k["mean"], "k_star_std": k["std"], "n_p": k["n_p"],
         "total_k_star_mean": k["total_mean"], "total_k_star_rms": float(k["n_p"] * k["std"]),
         "bed_height": b["bed_height"], "z_rms": b["z_rms"],
-        "solids_flow_rate": bedrun.solids_flow_rate(ds, g0),
+        "solids_flow_rate": flux,
         "mean_ux_over_Us": bedrun.velocity_pdf(ux, Us, 0.02)[2],
         "mean_ux_over_Us_half_cutoff": bedrun.velocity_pdf(ux, Us, 0.01)[2],
         # ours: the two-sided reading of the cut, |u_x| >= U_co (the book sets it beside the paper's)

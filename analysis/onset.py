@@ -20,14 +20,6 @@ import xarray as xr
 from . import bedrun
 
 
-def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
-    """phi'(t): the solids flux phi u_px integrated over z at each sample, per gamma0 a^2 (the
-    time average over the window is bedrun.solids_flow_rate)."""
-    a = float(ds.attrs["a"])
-    dz = float(ds.z[1] - ds.z[0])
-    return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
-
-
 def mean_and_error(series: np.ndarray, blocks: int) -> tuple[float, float]:
     """Mean of a series and the standard error of that mean from `blocks` contiguous block means
     (NaN error when the series is shorter than the blocks)."""
@@ -39,9 +31,10 @@ def mean_and_error(series: np.ndarray, blocks: int) -> tuple[float, float]:
 
 
 def flux_with_error(ds: xr.Dataset, gamma0: float, blocks: int) -> tuple[float, float]:
-    """The run's mean solids flux over its averaging window and its standard error."""
+    """The run's mean solids flux over its averaging window (bedrun.solids_flow_rate) and its
+    standard error."""
     win = bedrun.window(ds).values
-    return mean_and_error(flux_series(ds, gamma0)[win], blocks)
+    return mean_and_error(bedrun.flux_series(ds, gamma0)[win], blocks)
 
 
 def critical_interval(points, threshold: float, sigmas: float) -> dict:

@@ -22,8 +22,7 @@ def paper_values(case: str, paper_path: Path = PAPER) -> dict:
     P = yaml.safe_load(Path(paper_path).read_text())
     c = P["cases"].get(case, {})
     return {"Re": c.get("Re"), "theta": c.get("theta"),
-            "k_star_mean": P["figure6_kinetic_energy"].get(case, {}).get("mean")
-            if isinstance(P["figure6_kinetic_energy"].get(case), dict) else None,
+            "k_star_mean": (P["figure6_kinetic_energy"].get(case) or {}).get("mean"),
             "bed_height": None,
             "solids_flow_rate": P["figure8_solids_flow_rate_per_width_gamma0_a2"].get(case)}
 

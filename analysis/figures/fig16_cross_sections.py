@@ -17,8 +17,7 @@ def panel_data(ds) -> dict:
     """The last snapshot's pressure (per net weight / a^2) and the spheres within a of its plane
     at the nearest sample: positions / a, velocities / (gamma0 a), forces / net weight."""
     a, g0 = float(ds.attrs["a"]), gamma0(ds)
-    p = bedrun.scene(ds)["particles"]
-    weight = 4.0 / 3.0 * np.pi * a**3 * (p["density_ratio"] - 1.0) * float(np.linalg.norm(p["gravity"]))
+    weight = bedrun.net_weight(ds)
     t = int(ds.snapshot_time[-1])
     i = int(np.argmin(np.abs(ds.time.values - t)))
     pos = ds.position.values[i] / a

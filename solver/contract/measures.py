@@ -113,7 +113,8 @@ def _halves(values: np.ndarray) -> tuple[float, float]:
     return float(np.nanmean(v[:max(h, 1)])), float(np.nanmean(v[h:]))
 
 
-def development(ds: xr.Dataset, gamma0: float, fit_z: tuple[float, float], k: np.ndarray) -> dict:
+def development(ds: xr.Dataset, gamma0: float, fit_z: tuple[float, float], gamma_t: np.ndarray,
+                k: np.ndarray) -> dict:
     """Whether the flow above the bed was developed and the bed stationary over the averaging
     window: a criterion of ours (the paper gives none; it runs to ~300/gamma0 and averages from
     ~100/gamma0, Sec. IV A). Four measures, each against its limit in the scene's
@@ -127,7 +128,8 @@ def development(ds: xr.Dataset, gamma0: float, fit_z: tuple[float, float], k: np
       length, in radii (compaction or erosion still under way).
     - k_star_drift: (<k_p*> of the second half - of the first half) / its window mean.
 
-    Returns the four values, `developed` (all within their limits; NaN counts as outside) and
+    gamma_t and k are the run's shear_rate_series over fit_z and its k_star series, as the run's
+    summary has them already. Returns the four values, `developed` (all within their limits; NaN counts as outside) and
     `because` (the measures outside, with value and limit; empty when developed)."""
     win = averaging_window(ds).values
     lim = scene_of(ds)["diagnostics"]["developed"]
@@ -140,7 +142,7 @@ def development(ds: xr.Dataset, gamma0: float, fit_z: tuple[float, float], k: np
     if gamma0 > 0 and sel.sum() >= 3 and np.all(np.isfinite(ux)):
         line = np.polyval(np.polyfit(z[sel], ux, 1), z[sel])
         out["profile_residual"] = float(np.sqrt(np.mean((ux - line) ** 2)) / (gamma0 * (z_hi - z_lo)))
-        g1, g2 = _halves(shear_rate_series(ds, z_lo, z_hi)[win])
+        g1, g2 = _halves(np.asarray(gamma_t)[win])
         out["gamma0_drift"] = (g2 - g1) / gamma0
     t = ds.time.values[win].astype(float)
     if len(t) >= 2:

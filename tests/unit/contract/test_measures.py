@@ -77,7 +77,8 @@ def _developing(n=20, **change):
                     coords={"time": t, "z": z, "particle": np.arange(6)},
                     attrs={"a": A, "nu": NU, "H": float(NZ), "scene": yaml.safe_dump(scene)})
     s = measures.shear_numbers(ds)
-    return measures.development(ds, s["gamma0"], s["fit_z"], measures.k_star(ds, s["gamma0"]))
+    return measures.development(ds, s["gamma0"], s["fit_z"], measures.shear_rate_series(ds, *s["fit_z"]),
+                                measures.k_star(ds, s["gamma0"]))
 
 
 def test_development_passes_a_steady_linear_layer_and_names_what_is_still_moving():
