@@ -8,6 +8,7 @@
 #   snakemake -c 2 numbers                         results/<profile>/numbers.csv and costs.csv
 #   snakemake -c 2 book                            the book, its results page showing the profile's figures and numbers
 #   snakemake -c 2 book_methods                    the book's method chapters only (no case run)
+#   snakemake -c 2 stability                       the stability map and the envelope it gives (results/stability/)
 #
 # Which cases a figure reads is said once, by the figure's script (analysis/figures: CASES); the
 # profile names are those of config/profiles.yaml.
@@ -322,6 +323,22 @@ rule trade:
         f"{R}/logs/trade.log",
     shell:
         "python -m analysis trade {params.args} -o {output.table} --figure {output.figure} > {log} 2>&1"
+
+
+rule stability:
+    # the stability map (about ten minutes on 2 cores) and the envelope derived from it; compare
+    # with the stored ones (book/measured/stability.csv, config/envelope.yaml) before replacing them
+    input:
+        "config/stability.yaml",
+        src=SOLVER_SRC,
+    output:
+        rows=f"{R}/stability/stability.csv",
+        envelope=f"{R}/stability/envelope.yaml",
+    log:
+        f"{R}/logs/stability.log",
+    threads: THREADS
+    shell:
+        "python -m solver stability --no-progress -o {output.rows} --envelope {output.envelope} > {log} 2>&1"
 
 
 rule book:

@@ -6,4 +6,5 @@ chapters:
   - file: particles
   - file: coupled
   - file: backends
+  - file: stability
   - file: results

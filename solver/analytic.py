@@ -83,3 +83,21 @@ def hydrodynamic_radius(F, L, mu, U, lo=0.5, hi=None, tol=1e-12):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if f(mid) < 0 else (lo, mid)
     return 0.5 * (lo + hi)
+
+
+def brenner_wall_factor(h_over_a, nterms: int = 200):
+    """Drag factor lambda = F / (6 pi mu a U) of a sphere moving at U towards (or away from) a
+    plane wall in Stokes flow, centre at height h above the wall (Brenner 1961, Chem. Eng.
+    Sci. 16, 242; the series of his bispherical-coordinate solution): with cosh(alpha) = h / a,
+      lambda = (4/3) sinh(alpha) sum_{n>=1} n(n+1) / ((2n-1)(2n+3))
+               [(2 sinh((2n+1) alpha) + (2n+1) sinh(2 alpha))
+                / (4 sinh^2((n+1/2) alpha) - (2n+1)^2 sinh^2(alpha)) - 1].
+    Far from the wall lambda -> 1 + (9/8) a/h; at a small gap s = h - a, lambda -> a/s."""
+    alpha = math.acosh(float(h_over_a))
+    n = np.arange(1, nterms + 1, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore"):
+        num = 2 * np.sinh((2 * n + 1) * alpha) + (2 * n + 1) * np.sinh(2 * alpha)
+        den = 4 * np.sinh((n + 0.5) * alpha) ** 2 - (2 * n + 1) ** 2 * np.sinh(alpha) ** 2
+        term = n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * (num / den - 1)
+    term = term[np.isfinite(term)]
+    return float(4.0 / 3.0 * math.sinh(alpha) * term.sum())

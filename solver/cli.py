@@ -1,4 +1,4 @@
-"""Command line: python -m solver run | check | bed | calibrate | case | ladder | bench.
+"""Command line: python -m solver run | check | bed | calibrate | case | ladder | stability | bench.
 
 Exit codes: 0 success, 2 bad input (a refused scene), 3 stopped at its --time-budget after a
 checkpoint (the same command resumes), 1 anything else. Errors are printed as one
@@ -92,6 +92,14 @@ def _parser() -> argparse.ArgumentParser:
     lad.add_argument("--steps", type=int, default=10, help="steps timed per bed variant with --cost (default 10)")
     lad.add_argument("--wall", action="store_true",
                      help="instead: drag and torque of a sphere resting on the wall in shear (O'Neill; Goldman, Cox & Brenner)")
+    sm = sub.add_parser("stability", help="the stability map: probe runs along every axis (config/stability.yaml)")
+    sm.add_argument("--axis", action="append", help="only this axis (repeatable): tau, mach, float32, density_ratio, "
+                                                    "sphere_speed, lubrication, collisions, forcing")
+    sm.add_argument("-o", "--output", help="write the rows as CSV (the stored map: book/measured/stability.csv)")
+    sm.add_argument("--from", dest="source", metavar="CSV", help="read the rows of a stored map instead of running it")
+    sm.add_argument("--envelope", nargs="?", const="config/envelope.yaml", metavar="YAML",
+                    help="derive the limits the scene check enforces from the rows (default file: config/envelope.yaml)")
+    sm.add_argument("--no-progress", action="store_true")
     b = sub.add_parser("bench", help="memory bandwidth and fluid MLUPS on the paper's grid")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     _backend_option(b)
@@ -113,6 +121,13 @@ def _partial_path(out: Path) -> Path:
     return out.with_name(out.stem + ".partial" + out.suffix)
 
 
+def _print_warnings(scene: dict, stream=None) -> None:
+    from .scene import scene_warnings
+
+    for w in scene_warnings(scene):
+        print(f"warning: {w}", file=stream or sys.stderr)
+
+
 def cmd_run(args) -> int:
     from .contract.files import write_netcdf
     from .errors import InstabilityError, TimeBudgetExhausted
@@ -121,6 +136,7 @@ def cmd_run(args) -> int:
     from .scene import load_scene
 
     scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set + _backend_set(args))
+    _print_warnings(scene)
     out = Path(args.output)
     cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
     budget = getattr(args, "time_budget", None)
@@ -189,6 +205,7 @@ def cmd_check(args) -> int:
           f"{scene['fluid']['collision']})")
     print(f"  Mach (max)   {info.mach_expected:.3g}  [{info.mach_source}; limit {scene['limits']['mach_max']}]")
     print(f"  memory       {info.memory_bytes / 2**20:.1f} MiB ({scene['fluid']['dtype']})")
+    _print_warnings(scene, sys.stdout)
     p = scene.get("particles")
     if p:
         from .calibration.table import a_g_for_scene
@@ -266,6 +283,32 @@ def cmd_ladder(args) -> int:
     return 0
 
 
+def cmd_stability(args) -> int:
+    from .contract.files import write_csv, write_text
+    from .config.yamlio import dump_yaml
+    from .envelope import ENVELOPE, derive, read_rows
+    from .stability.map import format_rows, load_settings, run_map
+
+    cfg = load_settings()
+    if args.source:
+        rows = read_rows(args.source)
+    else:
+        rows = run_map(cfg, axes=args.axis, progress=not args.no_progress)
+        print(format_rows(rows))
+    if args.output:
+        write_csv(rows, args.output)
+    if args.envelope:
+        if args.axis:
+            raise SceneError("--envelope needs the whole map (no --axis)")
+        head = ("# The measured stability envelope: derived by `python -m solver stability --envelope` from the map's\n"
+                "# rows (book/measured/stability.csv) and the levels of config/stability.yaml (solver/envelope.py).\n"
+                "# Do not edit: rerun the map, or derive again from its CSV (--from). Lattice units.\n")
+        target = ENVELOPE if args.envelope == "config/envelope.yaml" else Path(args.envelope)
+        write_text(head + dump_yaml(derive(rows, cfg["levels"])), target)
+        print(f"wrote {target}")
+    return 0
+
+
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     try:
@@ -281,6 +324,8 @@ def main(argv=None) -> int:
             return cmd_case(args)
         if args.command == "ladder":
             return cmd_ladder(args)
+        if args.command == "stability":
+            return cmd_stability(args)
         if args.command == "bench":
             from .bench import main as bench_main
 

@@ -15,7 +15,7 @@ import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from . import units
+from . import envelope, units
 from .config.overrides import apply_overrides
 from .config.paths import SCENES_DIR
 from .config.schema import validate_structure
@@ -117,6 +117,9 @@ def physics_problems(scene: dict) -> list[str]:
     if init["kind"] == "shear" and scene["boundaries"]["z"] != "walls":
         problems.append("'initial.kind' = shear needs 'boundaries.z' = walls (the profile runs between them)")
     problems.extend(sphere_checks.scene_problems(scene))
+    refuse, _ = envelope_findings(scene)
+    if lim["envelope"] == "enforce":
+        problems.extend(refuse)
     why = backend_problem(scene["run"]["backend"])
     if why:
         problems.append(why)
@@ -126,6 +129,20 @@ def physics_problems(scene: dict) -> list[str]:
             f"the domain needs {info.memory_bytes / 2**30:.2f} GiB, more than 80% of the "
             f"{avail / 2**30:.1f} GiB this machine has; shrink 'domain' or use fluid.dtype = float32")
     return problems
+
+
+def envelope_findings(scene: dict) -> tuple[list[str], list[str]]:
+    """(refusals, warnings) of the measured stability envelope (solver/envelope.py) at the
+    scene's largest expected speed."""
+    speed, source = expected_speed(scene)
+    return envelope.assess(scene, speed, source)
+
+
+def scene_warnings(scene: dict) -> list[str]:
+    """What a runnable scene should be told: the envelope's warnings, and its refusals when
+    limits.envelope = warn."""
+    refuse, warn = envelope_findings(scene)
+    return (refuse if scene["limits"]["envelope"] == "warn" else []) + warn
 
 
 def _available_memory() -> int | None:

@@ -139,7 +139,7 @@ properties:
         type: number
         exclusiveMinimum: 0
         default: 4.0
-        description: rho_p / rho of the free spheres; free spheres need > limits.density_ratio_min
+        description: rho_p / rho of the free spheres; free spheres need at least the measured envelope's density_ratio_min (config/envelope.yaml)
       gravity:
         type: array
         items: {type: number}
@@ -331,15 +331,14 @@ properties:
         exclusiveMinimum: 0.5
         default: 0.505
         description: smallest relaxation time accepted (tau -> 1/2 is unstable)
-      density_ratio_min:
-        type: number
-        minimum: 1.0
-        default: 1.2
-        description: >
-          smallest rho_p / rho accepted for free spheres (the explicit coupling with the rigid-body
-          internal-fluid term is unstable near 1; Uhlmann 2005)
       check_interval:
         type: integer
         minimum: 1
         default: 100
         description: steps between stability checks
+      envelope:
+        enum: [enforce, warn]
+        default: enforce
+        description: >
+          enforce: a scene outside the measured stability envelope (config/envelope.yaml, from the
+          stability map) is refused; warn: it is only warned about (for probing an edge on purpose)

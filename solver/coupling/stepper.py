@@ -31,8 +31,11 @@ from . import operators as op
 class Stepper:
     """The scene's state (fluid, spheres) and its time step."""
 
-    def __init__(self, scene: dict):
+    def __init__(self, scene: dict, a_g: float | None = None):
+        """a_g: the spheres' input radius instead of the calibration table's (the stability map
+        probes forcing settings the table does not hold)."""
         self.scene = scene
+        self._a_g = a_g
         p = scene.get("particles")
         fluid = fluid_from_scene(scene, force_field=bool(p))
         fluid.initialize(*initial_fields(scene))
@@ -46,7 +49,8 @@ class Stepper:
     def _add_particles(self, scene: dict, p: dict):
         s = self.state
         sp = s.spheres = spheres_from_scene(scene)
-        self.ibm = SphereBoundary(a_g_for_scene(scene), ForcingSettings.of_scene(scene))
+        a_g = a_g_for_scene(scene) if self._a_g is None else self._a_g
+        self.ibm = SphereBoundary(a_g, ForcingSettings.of_scene(scene))
         if sp.free.any():
             sp.set_virtual_inertia(*self.ibm.constraint_inertia())
         s.F = np.zeros_like(sp.x)

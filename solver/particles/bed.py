@@ -127,18 +127,25 @@ def _drop_cloud(n, L, W, z0, fraction, rng):
     return pts
 
 
-def generate(cfg: dict, progress: bool = True) -> xr.Dataset:
-    """Make the bed of a validated bed config; returns the bed dataset."""
+def initial_pour(cfg: dict):
+    """The pour's start: (x, fixed, L, W) with the monolayer touching the wall (z = a) and the
+    mobile spheres in their random cloud above it."""
     rng = np.random.default_rng(cfg["seed"])
     L, W = float(cfg["L_over_a"]), float(cfg["W_over_a"])
     nf, nm = cfg["n_fixed"], n_mobile(cfg)
-    p = cfg["pour"]
     xy = monolayer(nf, L, W, rng)
-    fixed_x = np.column_stack([xy, np.ones(nf)])  # touching the wall: z = a
-    mob = _drop_cloud(nm, L, W, 2.0, p["drop_fraction"], rng)
-    x = np.vstack([fixed_x, mob])
+    fixed_x = np.column_stack([xy, np.ones(nf)])
+    mob = _drop_cloud(nm, L, W, 2.0, cfg["pour"]["drop_fraction"], rng)
     fixed = np.zeros(nf + nm, bool)
     fixed[:nf] = True
+    return np.vstack([fixed_x, mob]), fixed, L, W
+
+
+def generate(cfg: dict, progress: bool = True) -> xr.Dataset:
+    """Make the bed of a validated bed config; returns the bed dataset."""
+    x, fixed, L, W = initial_pour(cfg)
+    nm = int((~fixed).sum())
+    p = cfg["pour"]
     v = np.zeros_like(x)
     w = np.zeros_like(x)
     box = (L, W, np.inf)

@@ -1,5 +1,5 @@
 """What a scene's spheres imply and what makes them impossible, checked before any step: overlaps,
-walls, the box, density ratio, collisions' requirements, the calibration entry; and the largest
+walls, the box, collisions' requirements, the calibration entry; and the largest
 surface speed they can reach (for the Mach check). Imports no compute (tests/architecture)."""
 from __future__ import annotations
 
@@ -37,7 +37,8 @@ def expected_speed(scene: dict) -> tuple[float, str]:
 
 def scene_problems(scene: dict) -> list[str]:
     """What makes a scene's spheres impossible: overlaps with each other or with the walls,
-    centres outside the domain, too light free spheres, a missing calibration entry."""
+    centres outside the domain, a missing calibration entry (too light free spheres are the
+    measured envelope's: solver/envelope.py)."""
     p = scene.get("particles")
     if not p:
         return []
@@ -84,10 +85,6 @@ def scene_problems(scene: dict) -> list[str]:
         problems.append("'particles.collisions.enabled' with prescribed spheres: collisions need free and fixed spheres only")
     if p["collisions"]["enabled"] and not walls:
         problems.append("'particles.collisions.enabled' needs 'boundaries.z' = walls")
-    if "free" in kinds and p["density_ratio"] <= scene["limits"]["density_ratio_min"]:
-        problems.append(f"'particles.density_ratio' = {p['density_ratio']:g} with free spheres; allowed: > "
-                        f"limits.density_ratio_min = {scene['limits']['density_ratio_min']:g} (explicit coupling "
-                        f"is unstable for lighter spheres)")
     try:
         a_g_for_scene(scene)
     except SceneError as exc:

@@ -11,7 +11,8 @@ so the rate of change of its momentum, rho V du_p/dt, is part of the hydrodynami
   (rho_p - rho) V du_p/dt = F_ibm + F_other + (rho_p - rho) V g,
   (rho_p - rho) I' dw_p/dt = T_ibm,              I' = (2/5) a^2 (moment of inertia per mass),
 with V = 4/3 pi a^3. The effective mass m_e = (rho_p - rho) V makes the explicit coupling
-unstable as rho_p / rho -> 1, hence limits.density_ratio_min (1.2 after Uhlmann 2005).
+unstable as rho_p / rho -> 1 (Uhlmann 2005); the stability map measures where
+(config/envelope.yaml: density_ratio_min, with and without the scheme below).
 The forcing drives the fluid around the surface to the sphere's velocity within one step, so a
 change du_p of the sphere's velocity comes back in the next step's force as a reaction -m_s du_p
 (m_s, I_s: SphereBoundary.constraint_inertia, a few rho V and rho I; the book's immersed-boundary

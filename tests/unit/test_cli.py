@@ -45,7 +45,7 @@ def test_unstable_run_stops_with_step_and_cause(tmp_path):
     stability check, say so in one line, exit 1 and keep what it had recorded."""
     out = tmp_path / "tg.nc"
     r = cli("run", "taylor_green", "-o", str(out), "--no-progress",
-            "--set", "fluid.collision=bgk", "--set", "limits.tau_min=0.50001", "--set", "fluid.nu=3e-5",
+            "--set", "fluid.collision=bgk", "--set", "limits.tau_min=0.50001", "--set", "limits.envelope=warn", "--set", "fluid.nu=3e-5",
             "--set", "initial.amplitude=0.15", "--set", "run.steps=20000",
             "--set", "limits.check_interval=20", "--set", "output.interval=20")
     assert r.returncode == 1

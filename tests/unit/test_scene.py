@@ -98,8 +98,9 @@ def test_spheres_through_walls_or_each_other_are_refused():
 
 
 def test_light_free_spheres_and_missing_calibration_are_refused():
-    msg = refused("particles.density_ratio=1.1", base="sphere_shear")
-    assert "'particles.density_ratio' = 1.1" in msg and "limits.density_ratio_min = 1.2" in msg
+    # the measured envelope's smallest ratio (config/envelope.yaml; tests/unit/test_envelope.py)
+    msg = refused("particles.density_ratio=0.9", base="sphere_shear")
+    assert "'particles.density_ratio' = 0.9" in msg and "allowed: >=" in msg and "stability map" in msg
     msg = refused("fluid.nu=0.05", base="sphere_shear")
     assert "'particles.radius'" in msg and "python -m solver calibrate --a 4.0 --nu 0.05" in msg
     msg = refused("particles.ibm.iterations=4", base="sphere_shear")

@@ -1,0 +1,1 @@
+"""The stability map of the coupled solver: probe runs (probes.py) along every axis a user trades accuracy for speed on, run by map.py; solver/envelope.py turns its rows into the limits the scene check enforces."""
