@@ -1,3 +1,4 @@
+import math
 import os
 import sys
 from pathlib import Path
@@ -12,6 +13,22 @@ sys.path.insert(0, str(ROOT))
 def _kernel_cache(tmp_path_factory):
     # generated kernels go to a per-session directory unless the user chose one
     os.environ.setdefault("DERKSEN_KERNEL_CACHE", str(tmp_path_factory.mktemp("kernels")))
+
+
+def assert_same_tree(a, b, rel=1e-9, abs_=0.0, path=""):
+    """Nested dicts and lists equal, floats to rel/abs_ (NaN equals NaN), everything else exactly."""
+    if isinstance(a, dict):
+        assert set(a) == set(b), path
+        for k in a:
+            assert_same_tree(a[k], b[k], rel, abs_, f"{path}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_same_tree(x, y, rel, abs_, f"{path}[{i}]")
+    elif isinstance(a, float) and not isinstance(a, bool):
+        assert (math.isnan(a) and math.isnan(b)) or a == pytest.approx(b, rel=rel, abs=abs_), path
+    else:
+        assert a == b, path
 
 
 def run_shipped(name, *overrides):

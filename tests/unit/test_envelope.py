@@ -16,25 +16,9 @@ from solver.config.yamlio import read_yaml_file
 from solver.errors import SceneError
 from solver.scene import expected_speed, load_scene, scene_warnings
 from solver.stability.map import load_settings
+from tests.conftest import assert_same_tree
 
 ROOT = envelope.REPO
-
-
-def _same(a, b, path=""):
-    if isinstance(a, dict):
-        assert set(a) == set(b), path
-        for k in a:
-            _same(a[k], b[k], f"{path}.{k}")
-    elif isinstance(a, list):
-        assert len(a) == len(b), path
-        for i, (x, y) in enumerate(zip(a, b)):
-            _same(x, y, f"{path}[{i}]")
-    elif isinstance(a, float) and math.isnan(a):
-        assert isinstance(b, float) and math.isnan(b), path
-    elif isinstance(a, (str, bool)) or a is None:
-        assert a == b, path
-    else:
-        assert a == pytest.approx(b, rel=1e-9), path
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +32,7 @@ def env():
 
 
 def test_stored_envelope_is_what_the_stored_map_gives(rows, env):
-    _same(envelope.derive(rows, load_settings()["levels"]), env)
+    assert_same_tree(envelope.derive(rows, load_settings()["levels"]), env)
 
 
 def test_the_command_derives_the_same_envelope(tmp_path, env):
@@ -56,7 +40,7 @@ def test_the_command_derives_the_same_envelope(tmp_path, env):
     r = subprocess.run([sys.executable, "-m", "solver", "stability", "--from", str(envelope.MAP_CSV), "--envelope", str(out)],
                        cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
-    _same(read_yaml_file(out), env)
+    assert_same_tree(read_yaml_file(out), env)
 
 
 def test_every_axis_of_the_issue_is_in_the_map(rows):

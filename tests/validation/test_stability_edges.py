@@ -10,6 +10,7 @@ import pytest
 from solver import envelope
 from solver.stability import probes as P
 from solver.stability.map import load_settings
+from tests.conftest import assert_same_tree
 
 CFG = load_settings()
 LV = CFG["levels"]
@@ -136,18 +137,4 @@ def test_the_whole_map_gives_the_stored_envelope(tmp_path):
     got = envelope.derive(run_map(progress=False), LV)
     want = envelope.load()
 
-    def same(a, b, path=""):
-        if isinstance(a, dict):
-            assert set(a) == set(b), path
-            for k in a:
-                same(a[k], b[k], f"{path}.{k}")
-        elif isinstance(a, list):
-            assert len(a) == len(b), path
-            for i, (x, y) in enumerate(zip(a, b)):
-                same(x, y, f"{path}[{i}]")
-        elif isinstance(a, float):
-            assert (math.isnan(a) and math.isnan(b)) or a == pytest.approx(b, rel=1e-2, abs=1e-6), path
-        else:
-            assert a == b, path
-
-    same(got, want)
+    assert_same_tree(got, want, rel=1e-2, abs_=1e-6)
