@@ -127,9 +127,22 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
     return out
 
 
+def with_aliases(per_case: dict, cases_path: Path = CASES) -> dict:
+    """The per-case numbers under every catalogue name too: a case `same_as` another is that run
+    (S_Re0p12_rr4_th0p1 is case A's run, under A's dataset), so a sweep finds it by its own name."""
+    cases = yaml.safe_load(Path(cases_path).read_text())["cases"]
+    out = dict(per_case)
+    for name, c in cases.items():
+        target = (c or {}).get("same_as")
+        if target in per_case and name not in out:
+            out[name] = per_case[target]
+    return out
+
+
 def numbers_table(per_case: dict, paper_path: Path = PAPER, cases_path: Path = CASES) -> list[dict]:
     """Rows for every published number we can regenerate from the per-case numbers, each with
     whether the runs behind it were developed (ours) and a note."""
+    per_case = with_aliases(per_case, cases_path)
     P = yaml.safe_load(Path(paper_path).read_text())
     rows = []
     get = lambda c, k: per_case.get(c, {}).get(k)  # noqa: E731
@@ -208,7 +221,7 @@ def exceedance_rows(per_case: dict, forces: dict) -> list[dict]:
     P(F_x* > 1) at theta >= 0.1 (paper: significant / non-zero, at or above it). The paper column
     holds the bound; the note says whether ours keeps to the statement."""
     eps = settings.load()["exceedance"]["practically_zero"]
-    names = [n for n in per_case if n.startswith("S_Re0p12_rr4_")]
+    names = [n for n in per_case if n.startswith("S_Re0p12_rr4_") and per_case[n].get("theta_target") is not None]
     th = lambda n: per_case[n]["theta_target"]  # noqa: E731
     def pick(cond, key, agg):
         vals = [per_case[n][key] for n in names if cond(th(n)) and math.isfinite(per_case[n].get(key, math.nan))]

@@ -50,6 +50,20 @@ def test_numbers_table_and_critical_interval_of_every_sweep(tmp_path):
     assert lo["ours"] is None and "not run S_Re0p12_rr4_th9" in lo["note"]
 
 
+def test_a_sweep_finds_the_runs_it_shares_with_named_cases(tmp_path):
+    """S_Re0p12_rr4_th0p1 is case A's run (config/cases.yaml: same_as), stored under A: the sweep
+    must count it as run, not as missing, and read its flux."""
+    q = [(0.05, 1e-6), (0.10, 2e-6), (0.15, 1e-2), (0.2, 3e-2)]
+    per_case = _sweep("S_Re0p12_rr4", 0.12, 4.0, q)
+    per_case["A"] = per_case.pop("S_Re0p12_rr4_th1")  # theta 0.10, run as case A
+    f = tmp_path / "cases.yaml"
+    f.write_text(yaml.safe_dump({"cases": {"A": {}, "S_Re0p12_rr4_th0": {}, "S_Re0p12_rr4_th1": {"same_as": "A"},
+                                           "S_Re0p12_rr4_th2": {}, "S_Re0p12_rr4_th3": {}}}))
+    rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case, cases_path=f)}
+    lo = rows[("critical_theta_low", "sweep Re 0.12, density ratio 4")]
+    assert "not run" not in lo["note"] and lo["ours"] == 0.10
+
+
 def test_force_exceedance_rows_judge_the_papers_statements():
     """P(F_z* > 1) "practically zero for theta <= 0.1, significant for theta >= 0.15" (Sec. IV D):
     the rows carry the bound (config/analysis.yaml) and how to judge it."""
