@@ -35,7 +35,6 @@ class Stepper:
         """a_g: the spheres' input radius instead of the calibration table's (the stability map
         probes forcing settings the table does not hold)."""
         self.scene = scene
-        self._a_g = a_g
         p = scene.get("particles")
         fluid = fluid_from_scene(scene, force_field=bool(p))
         fluid.initialize(*initial_fields(scene))
@@ -44,12 +43,12 @@ class Stepper:
         self.models = ["fluid"] + (["walls"] if scene["boundaries"]["z"] == "walls" else [])
         self.operators: list = [op.FluidStep()]
         if p:
-            self._add_particles(scene, p)
+            self._add_particles(scene, p, a_g)
 
-    def _add_particles(self, scene: dict, p: dict):
+    def _add_particles(self, scene: dict, p: dict, a_g: float | None):
         s = self.state
         sp = s.spheres = spheres_from_scene(scene)
-        a_g = a_g_for_scene(scene) if self._a_g is None else self._a_g
+        a_g = a_g_for_scene(scene) if a_g is None else a_g
         self.ibm = SphereBoundary(a_g, ForcingSettings.of_scene(scene))
         if sp.free.any():
             sp.set_virtual_inertia(*self.ibm.constraint_inertia())

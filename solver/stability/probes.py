@@ -139,10 +139,6 @@ def poiseuille(tau: float, collision: str, centre_speed: float, nz: int, viscous
 
 
 # ----------------------------------------------------------------------------- spheres
-def _forcing(section: dict) -> Forcing:
-    return Forcing.from_section(section)
-
-
 def ibm_drag(nu: float, a: float, box: float, calibrated_nu: float, forcing: dict, re_p: float,
              relax_times: float) -> dict:
     """Drag of a fixed sphere in a simple cubic array (period round(box a)) at viscosity nu, with
@@ -150,7 +146,7 @@ def ibm_drag(nu: float, a: float, box: float, calibrated_nu: float, forcing: dic
     holds at the nu it was made at; solver/calibration/)."""
     from ..calibration.measure import measure_quasi_steady
 
-    f = _forcing(forcing)
+    f = Forcing.from_section(forcing)
     a_g = a_g_for(a, calibrated_nu, "float64", f)
     L = int(round(box * a))
     m = measure_quasi_steady(a_g, L, a, nu, "float64", f, re_p=re_p, relax_times=relax_times)
@@ -186,9 +182,7 @@ def float_settling(steps: int, a: float, box: float, nu: float, re_p: float, for
     """float32 against float64 for a sphere settling at Re_p = re_p (density ratio 4) over
     `steps` steps: relative difference of its settling velocity."""
     L = int(round(box * a))
-    U = re_p * nu / a
-    K = float(analytic.sangani_acrivos_K(2 * a / L))
-    g = U * 6 * math.pi * nu * a * K / (3.0 * 4 / 3 * math.pi * a**3)
+    U, g = _settling_target(4.0, a, L, nu, re_p)
     out = {}
     for dtype in ("float64", "float32"):
         st = Stepper(_settling_scene(4.0, a, L, nu, g, forcing, dtype))
@@ -199,6 +193,14 @@ def float_settling(steps: int, a: float, box: float, nu: float, re_p: float, for
                             "probe": "settling", "a": a}, failed, out["float32"][1] or out["float64"][1],
                 abs(out["float32"][2] / out["float64"][2] - 1.0), "|U (float32) / U (float64) - 1|",
                 error_float64=abs(out["float64"][2] / U - 1.0))
+
+
+def _settling_target(ratio, a, L, nu, re_p):
+    """The settling speed U = re_p nu / a of a sphere in a simple cubic array of period L, and the
+    gravity whose net weight (rho_p - rho) V g balances its drag 6 pi mu a U K(2a/L) there."""
+    U = re_p * nu / a
+    K = float(analytic.sangani_acrivos_K(2 * a / L))
+    return U, U * 6 * math.pi * nu * a * K / ((ratio - 1.0) * 4 / 3 * math.pi * a**3)
 
 
 def _settling_scene(ratio, a, L, nu, g, forcing, dtype="float64"):
@@ -233,9 +235,7 @@ def settling(ratio: float, virtual: bool, internal: bool, a: float, box: float, 
     """A free sphere settling in a periodic box (a simple cubic array): its velocity relative to
     the fluid after `steps` against the drag balance 6 pi mu a U K(2a/L) = (rho_p - rho) V g."""
     L = int(round(box * a))
-    U = re_p * nu / a
-    K = float(analytic.sangani_acrivos_K(2 * a / L))
-    g = U * 6 * math.pi * nu * a * K / ((ratio - 1.0) * 4 / 3 * math.pi * a**3)
+    U, g = _settling_target(ratio, a, L, nu, re_p)
     st = Stepper(_settling_scene(ratio, a, L, nu, g, forcing))
     _set_scheme(st, virtual, internal)
     failed, cause = advance_checked(st, steps, every=25)
@@ -477,7 +477,7 @@ def forcing_contact(iterations: int, scaling: str, fraction: float, a: float, nu
                 "particles": {"radius": a, "ibm": forcing,
                               "spheres": [{"kind": "fixed", "position": [nx / 2 - a, ny / 2, nz / 2]},
                                           {"kind": "fixed", "position": [nx / 2 + a, ny / 2, nz / 2]}]}})
-    st = Stepper(sc, a_g=a_g_for(a, calibrated_nu or nu, "float64", _forcing(a_g_forcing)))
+    st = Stepper(sc, a_g=a_g_for(a, calibrated_nu or nu, "float64", Forcing.from_section(a_g_forcing)))
     res = []
     failed, cause = advance_checked(st, steps, every=10, on_chunk=lambda s: res.append(s.residual))
     growth, level = math.nan, math.nan
