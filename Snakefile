@@ -22,7 +22,7 @@ configfile: "config/workflow.yaml"
 validate(config, "config/schema/workflow.schema.yaml")
 
 from analysis.figures import FIGURES
-from solver.cases import case_scene, get, load_cases, load_profiles, run_steps, scaled_window_steps
+from solver.cases import case_profile, case_scene, get, load_cases, load_profiles, run_steps, scaled_window_steps
 from solver.config.schema import default_of, validate_structure, validated_file
 from solver.errors import SceneError
 from solver.scene import scene_info
@@ -85,6 +85,12 @@ def case_checkpoints(wildcards):
     if not config.get("job_minutes"):
         return ""
     steps, interval, ms, _ = case_cost(wildcards)
+    return checkpoint_options(interval, ms)
+
+
+def checkpoint_options(interval, ms):
+    """--set checkpoint.interval and --time-budget for a run sampled every `interval` steps of
+    `ms` milliseconds each (case_checkpoints)."""
     per_job = config["job_minutes"] * 60e3 / 4 / (COSTS["margin"] * ms)
     n = max(1, int(per_job // interval)) * interval
     return f"--set checkpoint.interval={n} --time-budget {0.7 * 60 * config['job_minutes']:.0f}"
@@ -143,18 +149,41 @@ TRADE = validated_file(Path("config/trade.yaml"), "trade.schema.yaml")
 def trade_dataset(variant: str) -> str:
     """A trade variant's dataset: the profile's own case run when the variant changes nothing."""
     v = TRADE["variants"][variant]
-    if not v.get("set") and not v.get("window_factor"):
+    if not v.get("set") and not v.get("window_factor") and not v.get("lengths_of"):
         return f"{R}/{v['profile']}/cases/{TRADE['case']}.nc"
     return f"{R}/trade/{variant}.nc"
 
 
+def trade_profile(variant: str) -> dict:
+    v = TRADE["variants"][variant]
+    return case_profile(v["profile"], v.get("lengths_of"))
+
+
 def trade_overrides(wildcards) -> str:
+    """The variant's scene overrides and run lengths, then the workflow's own options as the case
+    rule gives them (backend, overrides for every case, checkpoints and time budget)."""
     v = TRADE["variants"][wildcards.variant]
-    sets = list(v.get("set", []))
+    sets = list(v.get("set", [])) + config.get("case_set", [])
+    case, prof = load_cases()[TRADE["case"]], trade_profile(wildcards.variant)
+    steps, interval = run_steps(case, prof)
     if v.get("window_factor"):
-        steps = scaled_window_steps(load_cases()[TRADE["case"]], PROFILES[v["profile"]], v["window_factor"])
+        steps = scaled_window_steps(case, prof, v["window_factor"])
         sets.append(f"run.steps={steps}")
-    return " ".join(f"--set {s}" for s in sets)
+    args = [f"--lengths-of {v['lengths_of']}"] if v.get("lengths_of") else []
+    args += [f"--set {s}" for s in sets] + ([BACKEND] if BACKEND else [])
+    if config.get("job_minutes"):
+        ms = COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][v["profile"]]
+        args.append(checkpoint_options(interval, ms))
+    return " ".join(args)
+
+
+def trade_runtime(wildcards):
+    """Minutes a trade variant's job asks for, as case_runtime."""
+    v = TRADE["variants"][wildcards.variant]
+    steps = scaled_window_steps(load_cases()[TRADE["case"]], trade_profile(wildcards.variant), v.get("window_factor", 1.0))
+    ms = COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][v["profile"]]
+    minutes = int(COSTS["margin"] * steps * ms / 6e4 + COSTS["startup_minutes"]) + 1
+    return min(minutes, config["job_minutes"]) if config.get("job_minutes") else minutes
 
 
 FIGURE_FILES = [f"{R}/{PROFILE}/figures/fig{n:02d}.png" for n, m in sorted(FIGURES.items())
@@ -299,13 +328,18 @@ rule trade_case:
     log:
         R + "/logs/trade_{variant}.log",
     threads: THREADS
+    resources:
+        runtime=trade_runtime,
+        mem_mb=lambda w: _case_mem_mb(TRADE["case"], TRADE["variants"][w.variant]["profile"]),
+        cpus_per_task=THREADS,
+        gpu=1 if config.get("backend") == "cuda" else 0,
     params:
         case=TRADE["case"],
         profile=lambda w: TRADE["variants"][w.variant]["profile"],
-        sets=trade_overrides,
+        options=trade_overrides,
     shell:
         "python -m solver case {params.case} --profile {params.profile} --bed {input.bed} -o {output} "
-        "--no-progress {params.sets} >> {log} 2>&1"
+        "--no-progress {params.options} >> {log} 2>&1"
 
 
 rule trade:

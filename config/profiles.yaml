@@ -42,6 +42,46 @@ profiles:
     # measured by python -m solver ladder (book, coupled-step chapter)
     ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.35
+  quick_a4:
+    description: >
+      quick's run lengths at a = 4 (80 x 40 x 80): what resolution alone changes against quick,
+      for about four times quick's cost per case (the trade table, config/trade.yaml)
+    a: 4.0
+    nu: 0.1
+    L_over_a: 20.0
+    W_over_a: 10.0
+    H_over_a: 20.0
+    run: 6.0
+    average_from: 3.0
+    average_from_viscous: 30.0
+    window_viscous: 15.0
+    samples: 60
+    snapshots: 4
+    checkpoints: 12
+    dtype: float64
+    ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}   # calibrated at a = 4 (config/calibration.yaml)
+    mach_max: 0.35
+  long:
+    description: >
+      quick's numerics (a = 3) run to 40/gamma, averaging from 20/gamma (the paper: 300, from
+      100): the rung meant for <k_p*> and the onset, which quick's 6/gamma cannot support; about
+      seven times quick's cost (case B: 30k steps). Whether its beds are stationary, each dataset
+      records
+    a: 3.0
+    nu: 0.1
+    L_over_a: 20.0
+    W_over_a: 10.0
+    H_over_a: 20.0
+    run: 40.0
+    average_from: 20.0
+    average_from_viscous: 30.0
+    window_viscous: 15.0
+    samples: 200
+    snapshots: 8
+    checkpoints: 40
+    dtype: float64
+    ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
+    mach_max: 0.35
   paper:
     description: the paper's settings (a = 6, nu = 0.1, 20a x 10a x 20a, to 300/gamma0, averages from 100/gamma0)
     a: 6.0

@@ -2,7 +2,8 @@
 # results page): one case at each affordable rung and variant, its numbers beside the paper's and
 # what the run cost. A variant is a profile of config/profiles.yaml, optionally with scene
 # overrides (`set`, as `python -m solver case --set`) and a run-length factor on the profile's
-# averaging window (`window_factor`). A variant with neither is the profile's own case run.
+# averaging window (`window_factor`), or the run lengths of another profile (`lengths_of`: the
+# resolution's trade at a fixed run length). A variant with neither is the profile's own case run.
 case: B
 variants:
   smoke: {profile: smoke}
@@ -16,3 +17,8 @@ variants:
   quick_float32:                # single-precision populations (calibrated at float32 too)
     profile: quick
     set: [fluid.dtype=float32]
+  quick_a4: {profile: quick_a4}  # quick's run lengths at a = 4
+  paper_quick_lengths:          # the paper's numerics (a = 6, its forcing) for quick's run lengths
+    profile: paper
+    lengths_of: quick
+  long: {profile: long}          # quick's numerics to 40/gamma, averaging from 20/gamma

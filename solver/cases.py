@@ -106,11 +106,31 @@ def scaled_window_steps(case: dict, prof: dict, factor: float) -> int:
     return interval * int(math.ceil((start + factor * (end - start)) / interval))
 
 
-def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: float) -> dict:
+# the keys of a profile that say how long a run is and how it is sampled (in 1/gamma and a^2/nu,
+# so they carry over between resolutions)
+LENGTH_KEYS = ("run", "average_from", "average_from_viscous", "window_viscous", "samples", "snapshots", "checkpoints")
+
+
+def with_lengths(prof: dict, other: dict) -> dict:
+    """`prof`'s numerics (resolution, box, forcing, precision) run for `other`'s lengths: the
+    trade of resolution at a fixed run length (config/trade.yaml's lengths_of)."""
+    return {**copy.deepcopy(prof), **{k: copy.deepcopy(other[k]) for k in LENGTH_KEYS}}
+
+
+def case_profile(profile_name: str, lengths_of: str | None = None) -> dict:
+    """A profile of config/profiles.yaml, with the run lengths of `lengths_of` where given."""
+    profiles = load_profiles()
+    prof = get(profile_name, profiles, "profile")
+    return with_lengths(prof, get(lengths_of, profiles, "profile")) if lengths_of else prof
+
+
+def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: float,
+               lengths_of: str | None = None) -> dict:
     """The scene of a case at a profile, on the bed dataset at bed_path whose bed height (mean
-    centre height of the top spheres, in radii) is bed_height."""
+    centre height of the top spheres, in radii) is bed_height; with `lengths_of`, for the run
+    lengths of that profile instead of its own."""
     case = get(case_name, load_cases(), "case")
-    prof = get(profile_name, load_profiles(), "profile")
+    prof = case_profile(profile_name, lengths_of)
     a, nu = float(prof["a"]), float(prof["nu"])
     nx = round(prof["L_over_a"] * a)
     ny = round(prof["W_over_a"] * a)
@@ -124,7 +144,7 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
     snaps = prof["snapshots"]
     cps = prof["checkpoints"]
     return {
-        "name": f"{case_name}@{profile_name}",
+        "name": f"{case_name}@{profile_name}" + (f",lengths={lengths_of}" if lengths_of else ""),
         "description": f"case {case_name} of Derksen (2011) at the {profile_name} profile; targets theta = "
                        f"{case['theta']}, Re = {case['Re']}",
         "domain": {"nx": nx, "ny": ny, "nz": nz},

@@ -78,6 +78,8 @@ def _parser() -> argparse.ArgumentParser:
     cs.add_argument("--profile", default="quick", help="profile of config/profiles.yaml (default quick)")
     cs.add_argument("-o", "--output", help="output netCDF file")
     cs.add_argument("--bed", help="bed dataset (default: made with the case's seed next to the output)")
+    cs.add_argument("--lengths-of", metavar="PROFILE",
+                    help="run for this profile's run lengths and sampling, with --profile's numerics")
     cs.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key of the scene")
     cs.add_argument("--print-scene", action="store_true", help="print the scene YAML and exit")
     cs.add_argument("--no-progress", action="store_true")
@@ -182,13 +184,15 @@ def cmd_case(args) -> int:
             write_netcdf(generate(load_bed_config(bed_config_overrides(case, prof)), progress=not args.no_progress), bed)
     with xr.open_dataset(bed) as ds:
         h = float(ds.attrs["bed_height"])
-    scene = load_scene(case_scene(args.case, args.profile, bed, h), args.set + _backend_set(args))
+    scene = load_scene(case_scene(args.case, args.profile, bed, h, args.lengths_of), args.set + _backend_set(args))
     if args.print_scene:
         print(dump_scene(scene), end="")
         return 0
     args.scene, args.checkpoint = scene, None
     args.attrs = {"case": case.get("same_as", args.case), "profile": args.profile, "bed": bed,
                   "theta_target": case["theta"], "Re_target": case["Re"]}
+    if args.lengths_of:
+        args.attrs["lengths_of"] = args.lengths_of
     return cmd_run(args)
 
 

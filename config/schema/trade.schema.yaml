@@ -17,3 +17,4 @@ properties:
         profile: {type: string}
         set: {type: array, items: {type: string, pattern: "^[A-Za-z_][A-Za-z0-9_.]*=.+$"}}
         window_factor: {type: number, minimum: 1}
+        lengths_of: {type: string, description: "run for this profile's run lengths and sampling, with the variant profile's numerics"}
