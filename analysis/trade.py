@@ -49,6 +49,19 @@ def trade_table(datasets: dict, case: str) -> list[dict]:
     return sorted(rows, key=lambda r: r["wall_time_s"])
 
 
+TEXT_COLUMNS = ("variant", "profile", "dtype", "forcing", "developed")
+
+
+def read_table(path) -> list[dict]:
+    """The rows of a trade.csv (trade_table), numbers as floats again."""
+    import csv
+
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    return [{k: (v if k in TEXT_COLUMNS else float(v) if v not in ("", "nan") else float("nan")) for k, v in r.items()}
+            for r in rows]
+
+
 def trade_figure(rows: list[dict], path) -> None:
     """|relative error| of each published observable against the run's wall time, log-log."""
     from solver.contract.files import atomic_write

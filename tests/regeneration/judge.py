@@ -28,9 +28,13 @@ def value(text) -> float:
 
 
 def judge(row: dict, profile: str, tolerances: dict = TOL) -> tuple[bool, str]:
-    """(passes, what was compared); raises Unsupported where the profile's tolerance is null."""
+    """(passes, what was compared); raises Unsupported where the profile's tolerance is null, or
+    where none was measured for the profile (quick_a4, long: one case run each so far, too few
+    to set a tolerance from)."""
     q = row["quantity"]
     t = tolerances[q]
+    if profile not in t:
+        raise Unsupported(f"{q} at {profile}: no tolerance measured for this profile (config/tolerances.yaml)")
     tol = t[profile]
     if tol is None:
         raise Unsupported(f"{q} at {profile}: {t.get('unsupported', 'not supported at this profile')}")

@@ -44,6 +44,8 @@ def test_a_missing_number_fails_and_an_unsupported_one_says_why():
     tol = {row["quantity"]: {"paper": 0.1, "quick": None, "smoke": None, "reason": "r", "unsupported": "too short"}}
     with pytest.raises(Unsupported, match="too short"):
         judge(_with(row, 1.0), "quick", tol)
+    with pytest.raises(Unsupported, match="no tolerance measured"):  # a profile without tolerances is not judged
+        judge(_with(row, 1.0), "long", tol)
 
 
 def test_end_to_end_a_zero_kinetic_energy_fails():

@@ -80,3 +80,22 @@ def test_a_trade_variant_doubles_the_averaging_window():
     steps = scaled_window_steps(c, prof, 2.0)
     interval = run_steps(c, prof)[1]
     assert steps % interval == 0 and 7200 <= steps < 7200 + interval
+
+
+def test_lengths_of_another_profile_keep_its_run_in_both_time_scales():
+    """config/trade.yaml's lengths_of: case B with the paper's numerics (a = 6) for quick's run
+    lengths runs as long in 1/gamma and in a^2/nu as quick's own run; at a = 6 and the same nu
+    and Re, gamma is a quarter of quick's, so the steps are four times as many (to the sampling
+    interval), and the grid and forcing stay the paper's."""
+    quick, paper = _scene("B"), case_scene("B", "paper", "bed.nc", 9.0, lengths_of="quick")
+    own = _scene("B", "paper")
+    for s in (quick, paper):
+        g = s["run"]["shear_rate_nominal"]
+        s["_t"] = (s["run"]["steps"] * g, s["diagnostics"]["average_from"] * g)
+    assert paper["run"]["shear_rate_nominal"] == pytest.approx(quick["run"]["shear_rate_nominal"] / 4)
+    assert paper["_t"][1] == pytest.approx(quick["_t"][1], rel=1e-3)
+    assert paper["_t"][0] == pytest.approx(quick["_t"][0], rel=0.02)  # whole sampling intervals of 1/60 of the run
+    assert paper["domain"] == own["domain"] and paper["particles"]["ibm"] == own["particles"]["ibm"]
+    assert own["run"]["steps"] > 40 * paper["run"]["steps"]  # the paper's own 300/gamma
+    with pytest.raises(SceneError, match="unknown profile"):
+        case_scene("B", "paper", "bed.nc", 9.0, lengths_of="fast")
