@@ -154,6 +154,21 @@ def trade_dataset(variant: str) -> str:
     return f"{R}/trade/{variant}.nc"
 
 
+def trade_inputs() -> list:
+    """(variant, dataset) of every row of the trade table: the main case at every variant, then
+    config/trade.yaml's `also` cases at theirs (each a profile's own case run)."""
+    pairs = [(v, trade_dataset(v)) for v in TRADE["variants"]]
+    for case, variants in TRADE.get("also", {}).items():
+        get(case, load_cases(), "case")
+        for v in variants:
+            spec = get(v, TRADE["variants"], "trade variant")
+            if set(spec) != {"profile"}:
+                raise ValueError(f"config/trade.yaml also.{case}: variant {v!r} changes its profile's run; "
+                                 "only a profile's own case run can be added for another case")
+            pairs.append((v, f"{R}/{spec['profile']}/cases/{load_cases()[case].get('same_as', case)}.nc"))
+    return pairs
+
+
 def trade_profile(variant: str) -> dict:
     v = TRADE["variants"][variant]
     return case_profile(v["profile"], v.get("lengths_of"))
@@ -345,14 +360,14 @@ rule trade_case:
 rule trade:
     # speed against accuracy on the paper's observables: one table and one plot (book results page)
     input:
-        datasets=[trade_dataset(v) for v in TRADE["variants"]],
+        datasets=[path for _, path in trade_inputs()],
         trade="config/trade.yaml",
         src=ANALYSIS_SRC,
     output:
         table=f"{R}/trade/trade.csv",
         figure=f"{R}/trade/trade.png",
     params:
-        args=" ".join(f"{v}={trade_dataset(v)}" for v in TRADE["variants"]),
+        args=" ".join(f"{v}={path}" for v, path in trade_inputs()),
     log:
         f"{R}/logs/trade.log",
     shell:

@@ -21,7 +21,7 @@ def main(argv=None) -> int:
     n.add_argument("inputs", nargs="+", help="per-case JSON files (named CASE.json)")
     n.add_argument("-o", "--output", required=True)
     n.add_argument("--costs", help="also write what each run cost (steps, wall time, ms per step, MLUPS) as CSV")
-    t = sub.add_parser("trade", help="speed against accuracy: one case at each rung and variant (config/trade.yaml)")
+    t = sub.add_parser("trade", help="speed against accuracy: cases at each rung and variant (config/trade.yaml)")
     t.add_argument("inputs", nargs="+", metavar="VARIANT=DATASET")
     t.add_argument("-o", "--output", required=True)
     t.add_argument("--figure", help="also draw the error against the cost (PNG)")
@@ -43,13 +43,12 @@ def main(argv=None) -> int:
 def _trade(args) -> int:
     from .trade import trade_figure, trade_table
 
-    data, case = {}, None
+    data = []
     for spec in args.inputs:
         variant, path = spec.split("=", 1)
         with xr.open_dataset(path) as ds:
-            data[variant] = require(ds.load(), what=path)
-        case = case or data[variant].attrs.get("case")
-    rows = trade_table(data, case)
+            data.append((variant, require(ds.load(), what=path)))
+    rows = trade_table(data)
     write_table(rows, args.output)
     if args.figure:
         trade_figure(rows, args.figure)

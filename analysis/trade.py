@@ -31,8 +31,8 @@ def trade_row(variant: str, ds: xr.Dataset, paper: dict) -> dict:
     n = case_numbers(ds)
     sc = scene_of(ds)
     ibm = sc["particles"]["ibm"]
-    row = {"variant": variant, "profile": n["profile"], "a": float(ds.attrs["a"]), "dtype": ds.attrs["dtype"],
-           "forcing": f"{ibm['iterations']} pass(es), {ibm['scaling']}", "steps": n["steps"],
+    row = {"case": ds.attrs.get("case", ""), "variant": variant, "profile": n["profile"], "a": float(ds.attrs["a"]),
+           "dtype": ds.attrs["dtype"], "forcing": f"{ibm['iterations']} pass(es), {ibm['scaling']}", "steps": n["steps"],
            "run_gamma0_t": n["run_gamma0_t"], "run_viscous_t": n["run_viscous_t"],
            "wall_time_s": n["wall_time_s"], "developed": n["developed"]}
     for q in OBSERVABLES:
@@ -42,14 +42,15 @@ def trade_row(variant: str, ds: xr.Dataset, paper: dict) -> dict:
     return row
 
 
-def trade_table(datasets: dict, case: str) -> list[dict]:
-    """{variant: dataset} -> rows, cheapest first."""
-    paper = paper_values(case)
-    rows = [trade_row(v, ds, paper) for v, ds in datasets.items()]
-    return sorted(rows, key=lambda r: r["wall_time_s"])
+def trade_table(datasets: list[tuple[str, xr.Dataset]], paper_path: Path = PAPER) -> list[dict]:
+    """[(variant, dataset)] -> rows, each against the paper's values of its own case (the
+    dataset's `case`); by case in the order given, cheapest first within a case."""
+    order = list(dict.fromkeys(ds.attrs.get("case", "") for _, ds in datasets))
+    rows = [trade_row(v, ds, paper_values(ds.attrs.get("case", ""), paper_path)) for v, ds in datasets]
+    return sorted(rows, key=lambda r: (order.index(r["case"]), r["wall_time_s"]))
 
 
-TEXT_COLUMNS = ("variant", "profile", "dtype", "forcing", "developed")
+TEXT_COLUMNS = ("case", "variant", "profile", "dtype", "forcing", "developed")
 
 
 def read_table(path) -> list[dict]:
@@ -63,18 +64,27 @@ def read_table(path) -> list[dict]:
 
 
 def trade_figure(rows: list[dict], path) -> None:
-    """|relative error| of each published observable against the run's wall time, log-log."""
+    """|relative error| of each published observable against the run's wall time, log-log; one
+    marker per case (the first case's rows joined by full lines and labelled by variant)."""
     from solver.contract.files import atomic_write
 
     from . import style
 
     plt = style.apply()
     fig, ax = plt.subplots(figsize=(5.2, 3.6))
+    cases = list(dict.fromkeys(r["case"] for r in rows))
+    markers = "os^Dv"
     for k, q in enumerate(q for q in OBSERVABLES if any(math.isfinite(r[f"{q}_vs_paper"]) for r in rows)):
-        pts = [(r["wall_time_s"], abs(r[f"{q}_vs_paper"]), r["variant"]) for r in rows if math.isfinite(r[f"{q}_vs_paper"])]
-        ax.plot([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], "o-", color=f"C{k}", label=q)
+        for j, c in enumerate(cases):
+            pts = [(r["wall_time_s"], abs(r[f"{q}_vs_paper"])) for r in rows
+                   if r["case"] == c and math.isfinite(r[f"{q}_vs_paper"])]
+            ax.plot([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], f"{markers[j % 5]}-" if j == 0 else f"{markers[j % 5]}:",
+                    color=f"C{k}", ms=4, label=q if j == 0 else None)
+    for j, c in enumerate(cases):  # which marker is which case
+        ax.plot([], [], markers[j % 5], color="0.4", ms=4, label=f"case {c}")
     for r in rows:
-        ax.annotate(r["variant"], (r["wall_time_s"], 1.2e-4), fontsize=5, rotation=90, ha="center", va="bottom")
+        if r["case"] == cases[0]:
+            ax.annotate(r["variant"], (r["wall_time_s"], 1.2e-4), fontsize=5, rotation=90, ha="center", va="bottom")
     ax.set_xscale("log"); ax.set_yscale("log")
     ax.set_xlabel("wall time of the run (s, this machine)"); ax.set_ylabel("|ours - paper| / paper")
     ax.legend(fontsize=6)

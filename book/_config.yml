@@ -28,6 +28,9 @@ sphinx:
   config:
     html_show_copyright: false
     nb_execution_show_tb: true
+    # a cell's Markdown output (the tables of every chapter) is parsed as MyST, not CommonMark,
+    # which has no tables and would print them as text
+    nb_render_markdown_format: myst
     html_theme_options:
       use_download_button: false
       use_fullscreen_button: false

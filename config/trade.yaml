@@ -18,7 +18,15 @@ variants:
     profile: quick
     set: [fluid.dtype=float32]
   quick_a4: {profile: quick_a4}  # quick's run lengths at a = 4
+  quick_a4_plain3:              # a = 4 with three plain passes (calibrated so, config/calibration.yaml)
+    profile: quick_a4
+    set: [particles.ibm.iterations=3, particles.ibm.scaling=none]
   paper_quick_lengths:          # the paper's numerics (a = 6, its forcing) for quick's run lengths
     profile: paper
     lengths_of: quick
   long: {profile: long}          # quick's numerics to 40/gamma, averaging from 20/gamma
+# the same observables for cases A and C at the profiles' own runs (the paper gives only their Re
+# and theta, so their k*, bed height and flux are compared between rungs, not with the paper)
+also:
+  A: [quick, long]
+  C: [quick, long]

@@ -140,19 +140,23 @@ RUNG_COLUMNS = (  # what names a rung's numerics in the ladder's tables
 )
 
 
-def _text_table(columns, rows) -> list[str]:
-    """Fixed-width text table: columns are (title, width, format of one row)."""
+def _text_table(columns, rows, markdown: bool = False) -> list[str]:
+    """Fixed-width text table (or, with markdown, a pipe table for the book): columns are (title,
+    width, format of one row)."""
+    if markdown:
+        return ["| " + " | ".join(t for t, _, _ in columns) + " |", "|" + "---|" * len(columns),
+                *("| " + " | ".join(f(r) for _, _, f in columns) + " |" for r in rows)]
     lines = [" ".join(f"{t:>{w}s}" if i else f"{t:{w}s}" for i, (t, w, _) in enumerate(columns))]
     for r in rows:
         lines.append(" ".join(f"{f(r):>{w}s}" if i else f"{f(r):{w}s}" for i, (_, w, f) in enumerate(columns)))
     return lines
 
 
-def format_rows(rows: list[dict]) -> str:
+def format_rows(rows: list[dict], markdown: bool = False) -> str:
     return "\n".join(_text_table([*RUNG_COLUMNS,
         ("L", 4, lambda r: f"{r['L']}"),
         ("phi", 6, lambda r: f"{r['phi']:.3f}"), ("drag error", 11, lambda r: f"{100 * r['drag_error']:+.2f}%"),
-        ("residual/U", 11, lambda r: f"{100 * r['residual_over_U']:.1f}%")], rows))
+        ("residual/U", 11, lambda r: f"{100 * r['residual_over_U']:.1f}%")], rows, markdown))
 
 
 def case_costs(profile_name: str, steps: int = 10, warmup: int = 3, progress=None) -> list[dict]:

@@ -6,6 +6,10 @@ additionalProperties: false
 required: [case, variants]
 properties:
   case: {type: string, description: a case of config/cases.yaml}
+  also:
+    type: object
+    description: more cases, each at some of the variants (a profile's own case run only)
+    additionalProperties: {type: array, minItems: 1, items: {type: string}}
   variants:
     type: object
     minProperties: 1

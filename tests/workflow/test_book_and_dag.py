@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from solver.cases import load_cases
 from tests.conftest import ROOT
 
 BIN = Path(sys.executable).parent
@@ -26,6 +27,14 @@ def test_book_builds_offline(tmp_path):
     assert "mathjax/tex-svg.js" in (html / "fluid.html").read_text()
     # the validation plots were made when the book was built
     assert len(re.findall(r"<img", (html / "fluid.html").read_text())) >= 3
+    # the tables a cell prints as Markdown are tables, not text: the case catalogue (52 rows) and
+    # the ladder's tables, in a container that scrolls where a table is wider than the page
+    coupled = (html / "coupled.html").read_text()
+    assert len(re.findall(r"<table", coupled)) >= 4 and "<p>| case |" not in coupled
+    assert coupled.count("pst-scrollable-table-container") >= 4
+    catalogue = coupled[coupled.index("Every case of the paper"):]
+    catalogue = catalogue[:catalogue.index("</table>")]
+    assert catalogue.count("<tr") == 1 + len(load_cases())
 
 
 def _snakemake(*args, timeout=300):
