@@ -72,18 +72,18 @@ def trade_figure(rows: list[dict], path) -> None:
 
     plt = style.apply()
     fig, ax = plt.subplots(figsize=(5.2, 3.6))
-    cases = list(dict.fromkeys(r["case"] for r in rows))
+    cases = list(dict.fromkeys(r.get("case", "") for r in rows))
     markers = "os^Dv"
     for k, q in enumerate(q for q in OBSERVABLES if any(math.isfinite(r[f"{q}_vs_paper"]) for r in rows)):
         for j, c in enumerate(cases):
             pts = [(r["wall_time_s"], abs(r[f"{q}_vs_paper"])) for r in rows
-                   if r["case"] == c and math.isfinite(r[f"{q}_vs_paper"])]
+                   if r.get("case", "") == c and math.isfinite(r[f"{q}_vs_paper"])]
             ax.plot([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], f"{markers[j % 5]}-" if j == 0 else f"{markers[j % 5]}:",
                     color=f"C{k}", ms=4, label=q if j == 0 else None)
     for j, c in enumerate(cases):  # which marker is which case
         ax.plot([], [], markers[j % 5], color="0.4", ms=4, label=f"case {c}")
     for r in rows:
-        if r["case"] == cases[0]:
+        if r.get("case", "") == cases[0]:
             ax.annotate(r["variant"], (r["wall_time_s"], 1.2e-4), fontsize=5, rotation=90, ha="center", va="bottom")
     ax.set_xscale("log"); ax.set_yscale("log")
     ax.set_xlabel("wall time of the run (s, this machine)"); ax.set_ylabel("|ours - paper| / paper")

@@ -18,9 +18,6 @@ variants:
     profile: quick
     set: [fluid.dtype=float32]
   quick_a4: {profile: quick_a4}  # quick's run lengths at a = 4
-  quick_a4_plain3:              # a = 4 with three plain passes (calibrated so, config/calibration.yaml)
-    profile: quick_a4
-    set: [particles.ibm.iterations=3, particles.ibm.scaling=none]
   paper_quick_lengths:          # the paper's numerics (a = 6, its forcing) for quick's run lengths
     profile: paper
     lengths_of: quick
