@@ -22,6 +22,9 @@ variants:
     profile: paper
     lengths_of: quick
   long: {profile: long}          # quick's numerics to 40/gamma, averaging from 20/gamma
+  long_window5:                 # long's start, averaging over 100/gamma (the paper's window) to 120/gamma
+    profile: long
+    window_factor: 5.0
 # the same observables for cases A and C at the profiles' own runs (the paper gives only their Re
 # and theta, so their k*, bed height and flux are compared between rungs, not with the paper)
 also:
