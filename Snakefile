@@ -366,12 +366,13 @@ rule trade:
     output:
         table=f"{R}/trade/trade.csv",
         figure=f"{R}/trade/trade.png",
+        series=f"{R}/trade/kstar_series.csv",
     params:
         args=" ".join(f"{v}={path}" for v, path in trade_inputs()),
     log:
         f"{R}/logs/trade.log",
     shell:
-        "python -m analysis trade {params.args} -o {output.table} --figure {output.figure} > {log} 2>&1"
+        "python -m analysis trade {params.args} -o {output.table} --figure {output.figure} --series {output.series} > {log} 2>&1"
 
 
 rule stability:

@@ -1,5 +1,5 @@
 """python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]
-| trade VARIANT=DATASET... -o trade.csv --figure trade.png"""
+| trade VARIANT=DATASET... -o trade.csv --figure trade.png --series kstar.csv"""
 import argparse
 import sys
 
@@ -25,6 +25,7 @@ def main(argv=None) -> int:
     t.add_argument("inputs", nargs="+", metavar="VARIANT=DATASET")
     t.add_argument("-o", "--output", required=True)
     t.add_argument("--figure", help="also draw the error against the cost (PNG)")
+    t.add_argument("--series", help="also write <k_p*>(t) of every run (CSV)")
     args = p.parse_args(argv)
     if args.command == "trade":
         return _trade(args)
@@ -41,7 +42,7 @@ def main(argv=None) -> int:
 
 
 def _trade(args) -> int:
-    from .trade import trade_figure, trade_table
+    from .trade import k_star_series, trade_figure, trade_table
 
     data = []
     for spec in args.inputs:
@@ -50,6 +51,8 @@ def _trade(args) -> int:
             data.append((variant, require(ds.load(), what=path)))
     rows = trade_table(data)
     write_table(rows, args.output)
+    if args.series:
+        write_table(k_star_series(data), args.series)
     if args.figure:
         trade_figure(rows, args.figure)
     return 0

@@ -50,7 +50,22 @@ def trade_table(datasets: list[tuple[str, xr.Dataset]], paper_path: Path = PAPER
     return sorted(rows, key=lambda r: (order.index(r["case"]), r["wall_time_s"]))
 
 
-TEXT_COLUMNS = ("case", "variant", "profile", "dtype", "forcing", "developed")
+def k_star_series(datasets: list[tuple[str, xr.Dataset]], every: int = 1) -> list[dict]:
+    """<k_p*>(t) of every trade run (the dataset's k_star, Fig. 5's measure: "averaging over all
+    particles in the bed"), time in 1/gamma0, with the run's averaging window: what the length of
+    a window means for its mean (the book's trade section)."""
+    rows = []
+    for variant, ds in datasets:
+        g = float(ds["gamma0"])
+        t = ds["k_star"]["time"].values * g
+        t0 = float(ds.attrs["average_from"]) * g
+        for i in range(0, t.size, every):
+            rows.append({"case": ds.attrs.get("case", ""), "variant": variant, "t_gamma0": float(t[i]),
+                         "k_star": float(ds["k_star"].values[i]), "averaged": bool(t[i] >= t0)})
+    return rows
+
+
+TEXT_COLUMNS = ("case", "variant", "profile", "dtype", "forcing", "developed", "averaged")
 
 
 def read_table(path) -> list[dict]:
@@ -87,6 +102,32 @@ def trade_figure(rows: list[dict], path) -> None:
             ax.annotate(r["variant"], (r["wall_time_s"], 1.2e-4), fontsize=5, rotation=90, ha="center", va="bottom")
     ax.set_xscale("log"); ax.set_yscale("log")
     ax.set_xlabel("wall time of the run (s, this machine)"); ax.set_ylabel("|ours - paper| / paper")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    atomic_write(str(path), lambda tmp: fig.savefig(tmp, format="png"))
+    plt.close(fig)
+
+
+def series_figure(rows: list[dict], path, case: str = "B") -> None:
+    """<k_p*>(t) of the case's runs, one line per variant, the averaging window drawn solid and
+    the time before it dotted, the paper's mean (Fig. 6) dashed where it gives one."""
+    from solver.contract.files import atomic_write
+
+    from . import style
+
+    plt = style.apply()
+    fig, ax = plt.subplots(figsize=(5.6, 3.2))
+    variants = list(dict.fromkeys(r["variant"] for r in rows if r["case"] == case))
+    for k, v in enumerate(variants):
+        pts = [r for r in rows if r["case"] == case and r["variant"] == v]
+        for averaged, ls in ((False, ":"), (True, "-")):
+            sel = [r for r in pts if (str(r["averaged"]) == "True") == averaged]
+            ax.plot([r["t_gamma0"] for r in sel], [r["k_star"] for r in sel], ls, color=f"C{k}", lw=1,
+                    label=v if averaged else None)
+    ref = paper_values(case)["k_star_mean"]
+    if ref:
+        ax.axhline(ref, color="k", ls="--", lw=0.8, label="paper's mean (Fig. 6)")
+    ax.set_xlabel(r"$t\,\dot\gamma_0$"); ax.set_ylabel(r"$\langle k_p^*\rangle$")
     ax.legend(fontsize=6)
     fig.tight_layout()
     atomic_write(str(path), lambda tmp: fig.savefig(tmp, format="png"))

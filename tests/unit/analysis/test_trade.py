@@ -34,3 +34,19 @@ def test_a_stored_table_reads_back_and_plots(tmp_path):
             assert (math.isnan(b[k]) if isinstance(v, float) and math.isnan(v) else b[k] == v), k
     trade_figure(back, tmp_path / "trade.png")
     assert (tmp_path / "trade.png").stat().st_size > 1000
+
+
+def test_the_k_star_series_marks_the_averaging_window(tmp_path):
+    """Times in 1/gamma0 from the run's own gamma0; a sample is in the window from average_from on."""
+    import numpy as np
+    import xarray as xr
+
+    from analysis.trade import k_star_series, series_figure
+
+    ds = xr.Dataset({"gamma0": ((), 1e-3), "k_star": (("time",), np.linspace(0.0, 1e-3, 5))},
+                    coords={"time": [0, 1000, 2000, 3000, 4000]}, attrs={"case": "B", "average_from": 2000})
+    rows = k_star_series([("quick", ds)])
+    assert [r["t_gamma0"] for r in rows] == [0.0, 1.0, 2.0, 3.0, 4.0]
+    assert [r["averaged"] for r in rows] == [False, False, True, True, True]
+    series_figure(rows, tmp_path / "k.png")
+    assert (tmp_path / "k.png").stat().st_size > 1000
