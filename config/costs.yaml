@@ -10,7 +10,7 @@ ms_per_step:
   cpu:
     smoke: 16            # a = 3: 242-330 spheres on 60 x 30 x 60 (quick has the same grid)
     quick: 16
-    quick_a4: 40         # estimate (a^3 scaling of quick's forcing-dominated step), until measured
+    quick_a4: 34         # case B's run (8906 steps in 306 s), 2026-12-16
     long: 16             # quick's numerics
     paper: 66            # a = 6: 286 spheres on 120 x 60 x 120 (B+: 330, 65.5 ms; B-: 48.6 ms)
   cuda:                  # unmeasured (no GPU at hand yet); the issue's target for case B at the paper's settings
