@@ -99,7 +99,8 @@ def trade_figure(rows: list[dict], path) -> None:
         ax.plot([], [], markers[j % 5], color="0.4", ms=4, label=f"case {c}")
     for r in rows:
         if r.get("case", "") == cases[0]:
-            ax.annotate(r["variant"], (r["wall_time_s"], 1.2e-4), fontsize=5, rotation=90, ha="center", va="bottom")
+            ax.annotate(r["variant"], (r["wall_time_s"], 0.02), xycoords=("data", "axes fraction"), fontsize=5,
+                        rotation=90, ha="center", va="bottom")
     ax.set_xscale("log"); ax.set_yscale("log")
     ax.set_xlabel("wall time of the run (s, this machine)"); ax.set_ylabel("|ours - paper| / paper")
     ax.legend(fontsize=6)

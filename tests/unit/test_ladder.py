@@ -20,9 +20,11 @@ def test_rungs_with_the_same_numerics_are_measured_once(monkeypatch):
     m = ladder.load_measure()
     rows = ladder.rung_errors(load_profiles(), m, variants=True)
     rungs = [r["rung"] for r in rows]
-    assert rungs.count("smoke, quick") == len(m["array_box_over_a"])  # same a, nu, forcing: one rung
-    assert "paper" in rungs and rungs.count("variant") == len(m["variants"]) * len(m["array_box_over_a"])
-    assert len(calls) == 2 + len(m["variants"])
+    # smoke, quick and long have the same a, nu and forcing: one rung
+    assert rungs.count("smoke, quick, long") == len(m["array_box_over_a"])
+    assert "paper" in rungs and "quick_a4" in rungs
+    assert rungs.count("variant") == len(m["variants"]) * len(m["array_box_over_a"])
+    assert len(calls) == 3 + len(m["variants"])
     assert (6.0, 0.1, "float64", Forcing.from_section({"iterations": 3})) in calls  # the old paper forcing
 
 
