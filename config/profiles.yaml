@@ -64,9 +64,10 @@ profiles:
   long:
     description: >
       quick's numerics (a = 3) run to 40/gamma, averaging from 20/gamma (the paper: 300, from
-      100): the rung meant for <k_p*> and the onset, which quick's 6/gamma cannot support; about
-      seven times quick's cost (case B: 30k steps). Whether its beds are stationary, each dataset
-      records
+      100), about seven times quick's cost (case B: 30k steps): what run length alone changes.
+      Measured on case B: <k_p*> comes in bursts 10-20/gamma apart, so its 20/gamma window still
+      does not average it (the trade table, book results page). Whether its beds are stationary,
+      each dataset records
     a: 3.0
     nu: 0.1
     L_over_a: 20.0
