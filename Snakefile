@@ -53,16 +53,25 @@ def _case_cost(case_name, profile):
     for s in config.get("case_set", []):  # a run length set for every case counts too
         if s.startswith("run.steps="):
             steps = int(s.split("=", 1)[1])
-    ms = COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][profile]
+    ms = ms_per_step(profile)
     minutes = COSTS["margin"] * steps * ms / 6e4 + COSTS["startup_minutes"]
     return steps, interval, ms, minutes
 
 
-def case_runtime(wildcards):
-    """Minutes a case's job asks for; at most config job_minutes (longer runs go on in
-    resubmitted jobs, from their checkpoints)."""
-    minutes = int(case_cost(wildcards)[3]) + 1
+def ms_per_step(profile):
+    """The measured cost of a step at a profile on the configured backend (config/costs.yaml)."""
+    return COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][profile]
+
+
+def job_minutes(minutes):
+    """Minutes a job asks for; at most config job_minutes (longer runs go on in resubmitted jobs,
+    from their checkpoints)."""
+    minutes = int(minutes) + 1
     return min(minutes, config["job_minutes"]) if config.get("job_minutes") else minutes
+
+
+def case_runtime(wildcards):
+    return job_minutes(case_cost(wildcards)[3])
 
 
 def case_mem_mb(wildcards):
@@ -158,14 +167,15 @@ def trade_inputs() -> list:
     """(variant, dataset) of every row of the trade table: the main case at every variant, then
     config/trade.yaml's `also` cases at theirs (each a profile's own case run)."""
     pairs = [(v, trade_dataset(v)) for v in TRADE["variants"]]
+    cases = load_cases()
     for case, variants in TRADE.get("also", {}).items():
-        get(case, load_cases(), "case")
+        run = get(case, cases, "case").get("same_as", case)
         for v in variants:
             spec = get(v, TRADE["variants"], "trade variant")
             if set(spec) != {"profile"}:
                 raise ValueError(f"config/trade.yaml also.{case}: variant {v!r} changes its profile's run; "
                                  "only a profile's own case run can be added for another case")
-            pairs.append((v, f"{R}/{spec['profile']}/cases/{load_cases()[case].get('same_as', case)}.nc"))
+            pairs.append((v, f"{R}/{spec['profile']}/cases/{run}.nc"))
     return pairs
 
 
@@ -187,8 +197,7 @@ def trade_overrides(wildcards) -> str:
     args = [f"--lengths-of {v['lengths_of']}"] if v.get("lengths_of") else []
     args += [f"--set {s}" for s in sets] + ([BACKEND] if BACKEND else [])
     if config.get("job_minutes"):
-        ms = COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][v["profile"]]
-        args.append(checkpoint_options(interval, ms))
+        args.append(checkpoint_options(interval, ms_per_step(v["profile"])))
     return " ".join(args)
 
 
@@ -196,9 +205,7 @@ def trade_runtime(wildcards):
     """Minutes a trade variant's job asks for, as case_runtime."""
     v = TRADE["variants"][wildcards.variant]
     steps = scaled_window_steps(load_cases()[TRADE["case"]], trade_profile(wildcards.variant), v.get("window_factor", 1.0))
-    ms = COSTS["ms_per_step"][config.get("backend") or default_of("run.backend")][v["profile"]]
-    minutes = int(COSTS["margin"] * steps * ms / 6e4 + COSTS["startup_minutes"]) + 1
-    return min(minutes, config["job_minutes"]) if config.get("job_minutes") else minutes
+    return job_minutes(COSTS["margin"] * steps * ms_per_step(v["profile"]) / 6e4 + COSTS["startup_minutes"])
 
 
 FIGURE_FILES = [f"{R}/{PROFILE}/figures/fig{n:02d}.png" for n, m in sorted(FIGURES.items())

@@ -50,7 +50,7 @@ def trade_table(datasets: list[tuple[str, xr.Dataset]], paper_path: Path = PAPER
     return sorted(rows, key=lambda r: (order.index(r["case"]), r["wall_time_s"]))
 
 
-def k_star_series(datasets: list[tuple[str, xr.Dataset]], every: int = 1) -> list[dict]:
+def k_star_series(datasets: list[tuple[str, xr.Dataset]]) -> list[dict]:
     """<k_p*>(t) of every trade run (the dataset's k_star, Fig. 5's measure: "averaging over all
     particles in the bed"), time in 1/gamma0, with the run's averaging window: what the length of
     a window means for its mean (the book's trade section)."""
@@ -59,7 +59,7 @@ def k_star_series(datasets: list[tuple[str, xr.Dataset]], every: int = 1) -> lis
         g = float(ds["gamma0"])
         t = ds["k_star"]["time"].values * g
         t0 = float(ds.attrs["average_from"]) * g
-        for i in range(0, t.size, every):
+        for i in range(t.size):
             rows.append({"case": ds.attrs.get("case", ""), "variant": variant, "t_gamma0": float(t[i]),
                          "k_star": float(ds["k_star"].values[i]), "averaged": bool(t[i] >= t0)})
     return rows
@@ -93,7 +93,7 @@ def trade_figure(rows: list[dict], path) -> None:
         for j, c in enumerate(cases):
             pts = [(r["wall_time_s"], abs(r[f"{q}_vs_paper"])) for r in rows
                    if r.get("case", "") == c and math.isfinite(r[f"{q}_vs_paper"])]
-            ax.plot([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], f"{markers[j % 5]}-" if j == 0 else f"{markers[j % 5]}:",
+            ax.plot([p[0] for p in pts], [max(p[1], 1e-4) for p in pts], markers[j % 5] + ("-" if j == 0 else ":"),
                     color=f"C{k}", ms=4, label=q if j == 0 else None)
     for j, c in enumerate(cases):  # which marker is which case
         ax.plot([], [], markers[j % 5], color="0.4", ms=4, label=f"case {c}")

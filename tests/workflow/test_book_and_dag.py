@@ -27,7 +27,7 @@ def test_book_builds_offline(tmp_path):
     assert "mathjax/tex-svg.js" in (html / "fluid.html").read_text()
     # the validation plots were made when the book was built
     assert len(re.findall(r"<img", (html / "fluid.html").read_text())) >= 3
-    # the tables a cell prints as Markdown are tables, not text: the case catalogue (52 rows) and
+    # the tables a cell prints as Markdown are tables, not text: the case catalogue (a row per entry of config/cases.yaml) and
     # the ladder's tables, in a container that scrolls where a table is wider than the page
     coupled = (html / "coupled.html").read_text()
     assert len(re.findall(r"<table", coupled)) >= 4 and "<p>| case |" not in coupled
