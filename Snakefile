@@ -9,6 +9,7 @@
 #   snakemake -c 2 book                            the book, its results page showing the profile's figures and numbers
 #   snakemake -c 2 book_methods                    the book's method chapters only (no case run)
 #   snakemake -c 2 stability                       the stability map and the envelope it gives (results/stability/)
+#   snakemake -c 2 bench                           this machine's speed: bandwidth, MLUPS, the coupled step (results/bench/)
 #
 # Which cases a figure reads is said once, by the figure's script (analysis/figures: CASES); the
 # profile names are those of config/profiles.yaml.
@@ -396,6 +397,21 @@ rule stability:
     threads: THREADS
     shell:
         "python -m solver stability --no-progress -o {output.rows} --envelope {output.envelope} > {log} 2>&1"
+
+
+rule bench:
+    # bandwidth, fluid MLUPS and the coupled step of case B at the quick and paper rungs, operator
+    # by operator and kernel by kernel, beside the point-by-point forcing (about a minute once
+    # compiled); compare with the stored one (book/measured/bench.json) before replacing it
+    input:
+        src=SOLVER_SRC,
+    output:
+        f"{R}/bench/bench.json",
+    log:
+        f"{R}/logs/bench.log",
+    threads: THREADS
+    shell:
+        "python -m solver bench --json > {output} 2> {log}"
 
 
 rule book:

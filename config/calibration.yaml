@@ -12,7 +12,7 @@ entries:
   scaling: row_sum
   fraction: 0.9
   steps: 1011
-  residual_over_U: 0.03175656836103896
+  residual_over_U: 0.03175656836103894
   command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float32
     --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
 - kernel: roma3
@@ -50,7 +50,7 @@ entries:
   scaling: row_sum
   fraction: 0.9
   steps: 1011
-  residual_over_U: 0.031756624711784295
+  residual_over_U: 0.03175662471178427
   command: python -m solver calibrate --a 3.0 --nu 0.1 --kernel roma3 --dtype float64
     --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
 - kernel: roma3
@@ -64,7 +64,7 @@ entries:
   scaling: row_sum
   fraction: 0.9
   steps: 1561
-  residual_over_U: 0.01623807511096178
+  residual_over_U: 0.01623807511096176
   command: python -m solver calibrate --a 4.0 --nu 0.1 --kernel roma3 --dtype float64
     --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
 - kernel: roma3
@@ -92,7 +92,7 @@ entries:
   scaling: row_sum
   fraction: 0.9
   steps: 3106
-  residual_over_U: 0.008288884773938174
+  residual_over_U: 0.008288884773938163
   command: python -m solver calibrate --a 6.0 --nu 0.1 --kernel roma3 --dtype float64
     --box 4.0 --iterations 1 --spacing 0.7 --scaling row_sum --fraction 0.9
 - kernel: roma3

@@ -31,7 +31,6 @@ import numpy as np
 import xarray as xr
 
 from .backends import get_backend
-from .calibration.table import a_g_for
 from .cases import case_scene, get, load_profiles
 from .config.schema import default_of
 from .config.settings import Forcing
@@ -48,6 +47,11 @@ from .particles.neighbours import build_neighbours
 from .scene import load_scene
 
 BENCH_PROFILE = "paper"  # the bench measures the paper's settings
+RUNGS = ("quick", "paper")  # the rungs whose coupled step of case B the bench takes apart
+# the immersed boundary's point-by-point kernels (the cuda backend's forcing), timed beside the
+# CPU's block kernels (the backend methods named ibm_*)
+IBM_KERNELS = ("surface_state", "support_weights", "bucket_by_plane", "clear_marked", "mark_supports",
+               "velocity_at_marked", "spread", "interpolate", "correction", "sphere_totals", "row_scale", "residual")
 
 
 def paper_settings() -> dict:
@@ -131,15 +135,9 @@ def run(backend: str, particles: bool = True) -> dict:
             res.update(pu)
             fluid_step_s = shape[0] * shape[1] * shape[2] / (res["mlups_float64"] * 1e6)
             res["particle_over_fluid_step"] = pu["particle_step_s"] / fluid_step_s
-            ib = ibm_step(bed_path, ps, backend=backend)
-            res.update(ib)
-            res["ibm_over_fluid_step"] = ib["ibm_step_s"] / fluid_step_s
-            bs = bed_step(bed_path, backend=backend)
-            res.update(bs)
-            res["bed_step_over_fluid_mlups"] = bs["bed_step_mlups"] / res["mlups_float64"]
-            # the issue's measure: the whole particle update of the coupled step (286 spheres:
-            # Newton-Euler, lubrication, collisions) against the fluid step of this run
-            res["coupled_particle_over_fluid_step"] = bs["bed_step_particles_s"] / fluid_step_s
+            # the coupled step of case B at each rung, operator by operator and kernel by kernel:
+            # every rung shares the bed (positions in radii), scaled to its own lattice radius
+            res["rungs"] = {name: rung_step(bed_path, name, backend) for name in RUNGS}
     return res
 
 
@@ -160,20 +158,32 @@ def format_table(res: dict) -> str:
         lines.append(f"dense bed at rest under random forcing, 286 spheres: {res['collisions_per_s']:.3g} collisions/s "
                      f"({res['collisions_per_step']:.0f} collisions/step, {res['particle_step_s'] * 1e3:.2f} ms/step = "
                      f"{res['particle_over_fluid_step']:.2f} of the fluid step)")
-    if "coupled_particle_over_fluid_step" in res:
-        lines.append(f"particle update of the coupled bed step (Newton-Euler + lubrication + collisions): "
-                     f"{res['bed_step_particles_s'] * 1e3:.2f} ms = {res['coupled_particle_over_fluid_step']:.3f} "
-                     f"of the fluid step")
-    if "bed_step_s" in res:
-        lines.append(f"coupled bed step, case B at the paper's settings: {res['bed_step_mlups']:.2f} MLUPS "
-                     f"({res['bed_step_over_fluid_mlups']:.2f} of the fluid-only MLUPS); per step "
-                     f"{res['bed_step_s'] * 1e3:.0f} ms = IBM {res['bed_step_ibm_s'] * 1e3:.0f} + fluid "
-                     f"{res['bed_step_fluid_s'] * 1e3:.0f} + particles {res['bed_step_particles_s'] * 1e3:.0f}")
-    if "ibm_step_s" in res:
-        lines.append(f"immersed boundary, 286 spheres ({res['ibm_points']} points, {res['ibm_forcing']}): "
-                     f"{res['ibm_point_updates_per_s']:.3g} point updates/s, {res['ibm_step_s'] * 1e3:.1f} ms/step "
-                     f"({res['ibm_over_fluid_step']:.2f} of the fluid step); coupled step {res['coupled_mlups']:.1f} MLUPS")
+    for name, r in res.get("rungs", {}).items():
+        lines.append(f"case B at {name} (a = {r['a']:g}, {r['grid'][0]} x {r['grid'][1]} x {r['grid'][2]}, {r['spheres']} spheres, "
+                     f"{r['points']} points, {r['forcing']}): step {r['coupled_step_s'] * 1e3:.1f} ms = fluid "
+                     f"{r['fluid_step_s'] * 1e3:.1f} + IBM {r['ibm_step_s'] * 1e3:.1f} + particles "
+                     f"{r['particles_step_s'] * 1e3:.1f}; IBM/fluid {r['ibm_over_fluid']:.2f}, coupled/fluid "
+                     f"{r['coupled_over_fluid']:.2f}")
+        lines.append("  IBM kernels (ms/step): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in r["ibm_kernels_s"].items()))
+        if r.get("ibm_reference_step_s"):
+            lines.append(f"  point-by-point reference forcing on the same state: {r['ibm_reference_step_s'] * 1e3:.1f} ms "
+                         f"(IBM/fluid {r['ibm_reference_over_fluid']:.2f})")
     return "\n".join(lines)
+
+
+def rungs_markdown(res: dict) -> str:
+    """The coupled step of case B at each rung of a bench result, as a Markdown table (the book's
+    immersed-boundary chapter shows the stored one, book/measured/bench.json)."""
+    rows = ["| rung | fluid step | IBM step (per-sphere blocks) | IBM, point by point (same run) | particles | "
+            "IBM / fluid | coupled / fluid | IBM kernels (ms) |", "|---|---|---|---|---|---|---|---|"]
+    for name, r in res.get("rungs", {}).items():
+        ref = r.get("ibm_reference_step_s")
+        kern = ", ".join(f"{k.removeprefix('ibm_')} {v * 1e3:.1f}" for k, v in r["ibm_kernels_s"].items())
+        rows.append(f"| {name} (a = {r['a']:g}, {r['points']} points) | {r['fluid_step_s'] * 1e3:.1f} ms | "
+                    f"{r['ibm_step_s'] * 1e3:.1f} ms | {'' if ref is None else f'{ref * 1e3:.1f} ms'} | "
+                    f"{r['particles_step_s'] * 1e3:.1f} ms | {r['ibm_over_fluid']:.2f} | {r['coupled_over_fluid']:.2f} | "
+                    f"{kern} |")
+    return "\n".join(rows)
 
 
 def main(backend: str, as_json: bool = False) -> int:
@@ -218,47 +228,69 @@ def particle_update(bed_path, ps: dict, steps: int = 200) -> dict:
             "collisions_per_s": n / el if el > 0 else 0.0}
 
 
-def ibm_step(bed_path, ps: dict, backend: str, steps: int = 3) -> dict:
-    """The immersed-boundary forcing for the paper's spheres (calibrated a_g) on the paper's
-    grid, with the paper profile's forcing, and the coupled fluid + IBM step."""
-    with xr.open_dataset(bed_path) as ds:
-        x = np.column_stack([ds.x, ds.y, ds.z]) * ps["a"]
-    fl = Fluid(ps["grid"], nu=ps["nu"], wall_velocity_top=(0.01, 0.0), force_field=True, backend=backend)
-    sync = fl.backend.synchronize
-    forcing = ps["forcing"]
-    ib = SphereBoundary(a_g_for(ps["a"], ps["nu"], ps["dtype"], forcing), forcing)
-    v = np.zeros_like(x)
-    w = np.zeros_like(x)
-    ib.force(fl, x, v, w)  # compile
-    fl.step()
-    t_ibm = t_fluid = 0.0
-    sync()
-    for _ in range(steps):
-        t = time.perf_counter()
-        ib.force(fl, x, v, w, residual=False)
-        sync()
-        t_ibm += time.perf_counter() - t
-        t = time.perf_counter()
-        fl.step()
-        sync()
-        t_fluid += time.perf_counter() - t
-    npts = len(x) * len(ib.normals)
-    cells = fl.nx * fl.ny * fl.nz
-    return {"ibm_points": npts, "ibm_point_updates_per_s": npts * steps / t_ibm, "ibm_forcing": forcing.describe(),
-            "ibm_step_s": t_ibm / steps, "coupled_mlups": cells * steps / (t_ibm + t_fluid) / 1e6}
+def _timed_calls(B, names, into: dict):
+    """Wrap the backend's methods `names` so that each call adds its seconds to into[name] (a GPU's
+    calls end with a synchronisation); returns the function that undoes the wrapping."""
+    saved = {}
+    for n in names:
+        f = getattr(B, n)
+        saved[n] = B.__dict__.get(n)
+
+        def timed(*a, _f=f, _n=n):
+            t = time.perf_counter()
+            out = _f(*a)
+            B.synchronize()
+            into[_n] = into.get(_n, 0.0) + time.perf_counter() - t
+            return out
+        setattr(B, n, timed)
+
+    def undo():
+        for n, f in saved.items():
+            if f is None:
+                delattr(B, n)
+            else:
+                setattr(B, n, f)
+    return undo
 
 
-def bed_step(bed_path, backend: str, steps: int = 10) -> dict:
-    """The coupled step of case B at the paper's settings, timed operator by operator through the
-    stepper's own hooks (Stepper.timed) after the bed has been sheared for a few steps."""
+def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int = 3) -> dict:
+    """The coupled step of case B at a profile's settings (config/profiles.yaml) on the bench's
+    bed, after a few steps of shear: the seconds of each operator per step (Stepper.timed, the
+    stepper's own hooks), the immersed boundary's kernels (its backend calls, timed one by one in
+    a second pass), and, where the backend forces on per-sphere blocks, the point-by-point
+    reference forcing in the stepper's place for as many steps more (the peer measured in the
+    same run, on the same state)."""
     with xr.open_dataset(bed_path) as ds:
         h = float(ds.attrs["bed_height"])
-    st = Stepper(load_scene(case_scene("B", BENCH_PROFILE, str(bed_path), h), [f"run.backend={backend}"]))
-    st(3)
+    st = Stepper(load_scene(case_scene("B", profile, str(bed_path), h), [f"run.backend={backend}"]))
+    st(warmup)
     ops = st.timed(steps)
-    parts = {"ibm": ops.pop("immersed boundary"), "fluid": ops.pop("fluid"), "particles": sum(ops.values())}
-    total = sum(parts.values()) / steps
-    cells = st.fluid.nx * st.fluid.ny * st.fluid.nz
-    return {"bed_step_s": total, "bed_step_mlups": cells / total / 1e6,
-            **{f"bed_step_{k}_s": v / steps for k, v in parts.items()},
-            **{f"bed_step_op_{k.replace(' ', '_').replace('-', '_').lower()}_s": v / steps for k, v in ops.items()}}
+    fluid, ibm = ops.pop("fluid"), ops.pop("immersed boundary")
+    particles = sum(ops.values())
+    B = st.fluid.backend
+    kernels: dict[str, float] = {}
+    names = [n for n in dir(B) if (n.startswith("ibm_") or n in IBM_KERNELS) and callable(getattr(B, n))]
+    undo = _timed_calls(B, names, kernels)
+    try:
+        st.timed(steps)
+    finally:
+        undo()
+    fl, sp, ib = st.fluid, st.spheres, st.ibm
+    out = {"a": float(sp.a), "grid": [fl.nx, fl.ny, fl.nz], "spheres": len(sp.x), "points": len(sp.x) * len(ib.normals),
+           "forcing": ib.forcing.describe(), "fluid_step_s": fluid / steps, "ibm_step_s": ibm / steps,
+           "particles_step_s": particles / steps, "particles_ops_s": {k: v / steps for k, v in ops.items()},
+           "coupled_step_s": (fluid + ibm + particles) / steps,
+           "ibm_kernels_s": {k: v / steps for k, v in sorted(kernels.items(), key=lambda kv: -kv[1])}}
+    out["ibm_over_fluid"] = out["ibm_step_s"] / out["fluid_step_s"]
+    out["coupled_over_fluid"] = out["coupled_step_s"] / out["fluid_step_s"]
+    if ib.on_blocks:
+        # the same run on with the point-by-point forcing in the stepper's place, after one
+        # step that compiles it
+        forcing_op = next(o for o in st.operators if o.name == "immersed boundary")
+        forcing_op.boundary = SphereBoundary(ib.a_g, ib.forcing, blocks=False)
+        st.timed(1)
+        ref = st.timed(steps)
+        forcing_op.boundary = ib
+        out["ibm_reference_step_s"] = ref["immersed boundary"] / steps
+        out["ibm_reference_over_fluid"] = ref["immersed boundary"] / ref["fluid"]
+    return out

@@ -41,6 +41,19 @@ The kernels (solver/backends/<backend>/ibm.py; the backend is the fluid's) work 
 only: u* is computed at the nodes the points can reach and the force field is cleared only where
 the previous step spread. The spheres stay on the host: their centres and velocities go to the
 backend once per step, the force and torque on them come back once.
+
+Blocks (the CPU backend; solver/backends/cpu/ibm_blocks.py). The supports of one sphere's points
+lie in a box of at most (ceil(2 a_g) + m)^3 nodes, so the step works sphere by sphere and plane
+by plane: the points, their weights and their order by support plane, per sphere; the force
+field cleared where the previous step spread, the point volumes spread, the nodes near a
+surface masked and u* computed there, per z-plane (each plane written by one thread, from the
+spheres whose box covers it); the interpolation, correction, force and torque, per sphere; the
+spreading, per z-plane. Four parallel regions a step for one forcing pass instead of one per
+array operation, no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
+points. The sums are those of the point-by-point kernels in another order (a node's force
+sphere by sphere), equal to round-off (tests/unit/backends/test_ibm_blocks.py) and independent
+of the thread count. The point-by-point kernels stay the CUDA backend's forcing and the CPU's
+reference (`blocks=False`; the bench times both).
 """
 from __future__ import annotations
 
@@ -60,9 +73,12 @@ class SphereBoundary:
     Work arrays are sized on the first call and reused, so a step allocates nothing of the
     size of the lattice or of the point set."""
 
-    def __init__(self, a_g: float, forcing: Forcing):
+    def __init__(self, a_g: float, forcing: Forcing, blocks: bool = True):
         """Surface points of spheres of input radius a_g, forced as `forcing` says (a validated
-        particles.ibm section: Forcing.from_section)."""
+        particles.ibm section: Forcing.from_section). blocks: work on per-sphere blocks where the
+        backend has them (the CPU); false runs the point-by-point reference kernels (tests and
+        the bench compare the two)."""
+        self.blocks = blocks
         self.forcing = forcing
         self.fraction = forcing.fraction
         self.a_g = float(a_g)
@@ -78,6 +94,7 @@ class SphereBoundary:
         B = fluid.backend
         if self.B is not B:
             self.B = B
+            self.on_blocks = self.blocks and getattr(B, "sphere_blocks", False)
             self._n = self._grid = None
             self.normals_d = B.to_device(self.normals)
             # no scalar fields to interpolate beside the velocity
@@ -99,6 +116,16 @@ class SphereBoundary:
             self.rows = B.empty((N, 1 if self.forcing.scaled else 0))
             self.F_d = B.empty((n_spheres, 3))
             self.T_d = B.empty((n_spheres, 3))
+            if self.on_blocks:
+                bn = self.bn = B.block_size(self.a_g, self.m)
+                self.origin = B.zeros((n_spheres, 3), dtype=np.int64)
+                self.extent = B.zeros((n_spheres, 3), dtype=np.int64)
+                self.sorder = B.empty(n_spheres, dtype=np.int64)
+                # each sphere's points by the first plane of their support
+                self.porder = B.empty(N, dtype=np.int64)
+                self.pstart = B.zeros((n_spheres, bn + 1), dtype=np.int64)
+                # position and velocities of each sphere at the last step (unchanged: reuse its points)
+                self.last_state = B.to_device(np.full((n_spheres, 9), np.nan))
             self._n = n_spheres
         grid = (fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic)
         if self._grid != grid:
@@ -108,6 +135,19 @@ class SphereBoundary:
             self.ustar = B.zeros((3, fluid.nz, fluid.ny, fluid.nx))
             # the spread point volumes, only where the scaling needs them
             self.aux = B.zeros((1 if self.forcing.scaled else 0, fluid.nz, fluid.ny, fluid.nx))
+            if self.on_blocks:
+                # the x-range of each lattice row the previous step's boxes covered, and this step's
+                # (all uncovered: lo = nx >= hi = 0)
+                self.rows_covered = []
+                for _ in range(2):
+                    r = np.zeros((2, fluid.nz, fluid.ny), dtype=np.int64)
+                    r[0] = fluid.nx
+                    self.rows_covered.append(B.to_device(r, dtype=np.int64))
+                self.sstarts = B.empty((fluid.nz if fluid.z_periodic else fluid.nz + self.bn - 1) + 1, dtype=np.int64)
+                # the squared distances from a centre between which a node may be in a support: a
+                # support node is within m/2 sqrt(3) of a point (a margin for round-off)
+                reach = 0.5 * self.m * math.sqrt(3.0) + 1e-6
+                self.shell = np.array([max(0.0, self.a_g - reach) ** 2, (self.a_g + reach) ** 2])
             B.copy_into(fluid.field, 0.0)
             self._grid = grid
 
@@ -177,6 +217,8 @@ class SphereBoundary:
         self._allocate(len(x), fluid)
         B = self.B
         x, v, w = B.to_device(x), B.to_device(v), B.to_device(w)
+        if self.on_blocks:
+            return self._force_on_blocks(fluid, x, v, w, rho, residual)
         zp = fluid.z_periodic
         B.surface_state(x, v, w, self.normals_d, self.a_g, self.X, self.Us)
         B.support_weights(self.X, self.kind, self.i0, self.wts)
@@ -196,4 +238,35 @@ class SphereBoundary:
                       self.starts, fluid.field, rho, residual, self.scale, self._none, self._none_out)
         res = B.residual(self.Us, self.Ustar, self.Uf, 0.5 / rho) if residual else None
         B.sphere_totals(self.FL, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d)
+        return np.array(B.to_host(self.F_d)), np.array(B.to_host(self.T_d)), res
+
+    def _force_on_blocks(self, fluid, x, v, w, rho, residual):
+        """force() on per-sphere blocks (module docstring, 'Blocks'): four parallel regions for
+        one forcing pass, two more for each further pass."""
+        B = self.B
+        zp = fluid.z_periodic
+        prev, cur = self.rows_covered
+        bad = B.ibm_points(x, v, w, self.normals_d, self.a_g, self.kind, self.bn, self.X, self.Us, self.i0, self.wts,
+                           self.origin, self.extent, self.porder, self.pstart, self.last_state)
+        if bad:
+            raise FloatingPointError(f"{bad} sphere(s) with a non-finite position or a surface beyond its block: "
+                                     f"positions {np.asarray(x)[np.asarray(self.extent)[:, 0] == 0].tolist()[:4]}")
+        B.ibm_bucket(self.origin, self.extent, fluid.nz, zp, self.bn, self.sorder, self.sstarts)
+        B.ibm_cover_rows(self.origin, self.extent, fluid.nx, zp, cur)
+        boxes = (self.i0, self.wts, self.porder, self.pstart, self.origin, self.extent, self.sorder, self.sstarts, zp,
+                 self.bn)
+        B.ibm_prepare(fluid.h, prev, cur, fluid.field, self.aux, self.dV, *boxes, fluid.uwall, fluid.g, self.ustar, x,
+                      self.shell, self.mask)
+        self.rows_covered.reverse()  # this step's rows are the next step's previous ones
+        for it in range(self.iterations):
+            B.ibm_correct(self.ustar if it == 0 else fluid.field, self.aux, it == 0, zp, self.origin, self.extent,
+                          self.i0, self.wts, self.Us, self.Ustar, self.Uf, self.scale, self.fraction, 2.0 * rho,
+                          0.5 / rho, self.FL, self.dF, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d,
+                          it == self.iterations - 1)
+            B.ibm_spread(self.dF, self.dV, *boxes, fluid.field)
+        res = None
+        if residual:
+            # the point-by-point interpolation reads the same supports (i0, wts)
+            B.interpolate(fluid.field, self._none, self.i0, self.wts, zp, self.Uf, self._none_out)
+            res = B.residual(self.Us, self.Ustar, self.Uf, 0.5 / rho)
         return np.array(B.to_host(self.F_d)), np.array(B.to_host(self.T_d)), res

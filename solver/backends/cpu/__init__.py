@@ -1,6 +1,7 @@
 """The CPU backend: numba kernels on host arrays, in parallel over the machine's cores
 (fluid.py: stream-collide reference and moments; codegen.py: the generated stream-collide the
-runs use; ibm.py: the immersed boundary; reduce.py: stability, mass, residual; memory.py: the
+runs use; ibm_blocks.py: the immersed boundary on per-sphere blocks, the runs' forcing; ibm.py:
+the point-by-point forcing, its reference; reduce.py: stability, mass, residual; memory.py: the
 bench's STREAM copies). solver/backends/cuda/ holds the same files for a GPU."""
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import numpy as np
 
 from . import fluid as F
 from . import ibm as K
+from . import ibm_blocks as KB
 from . import memory, reduce
 from .codegen import stream_collide_kernel
 
@@ -20,6 +22,8 @@ class CpuBackend:
 
     name = "cpu"
     memory = memory
+    # the immersed boundary runs on per-sphere blocks (ibm_blocks.py; solver/ibm.py, 'Blocks')
+    sphere_blocks = True
 
     # ---------------------------------------------------------------- arrays
     def empty(self, shape, dtype=np.float64):
@@ -96,3 +100,24 @@ class CpuBackend:
 
     def residual(self, Us, Ustar, Uf, half_inv_rho) -> float:
         return reduce.residual(Us, Ustar, Uf, half_inv_rho)
+
+    # ---------------------------------------------------------------- immersed boundary on blocks
+    block_size = staticmethod(KB.block_size)
+
+    def ibm_points(self, *args) -> int:
+        return KB.points_and_boxes(*args, numba.get_num_threads())
+
+    def ibm_bucket(self, *args):
+        KB.bucket_spheres(*args)
+
+    def ibm_cover_rows(self, *args):
+        KB.cover_rows(*args)
+
+    def ibm_prepare(self, *args):
+        KB.prepare_planes(*args, numba.get_num_threads())
+
+    def ibm_correct(self, *args):
+        KB.correct(*args, numba.get_num_threads())
+
+    def ibm_spread(self, *args):
+        KB.spread_planes(*args, numba.get_num_threads())

@@ -41,6 +41,16 @@ FCZ = CZ.astype(np.float64)
 
 
 @njit(inline="always", boundscheck=False)
+def bounce_back(h, q, z, y, zs, uwall, buf, lo, hi):
+    """buf[q, lo:hi] for a population q whose source plane zs lies beyond a wall: halfway
+    bounce-back with Ladd's moving-wall term, f_q(x) = f*_{opp q}(x) + 6 w_q c_q . u_w."""
+    k = 0 if zs < 0 else 1
+    corr = 6.0 * W[q] * (FCX[q] * uwall[k, 0] + FCY[q] * uwall[k, 1])
+    for x in range(lo, hi):
+        buf[q, x] = h[OPP[q], z, y, x] + corr
+
+
+@njit(inline="always", boundscheck=False)
 def _gather_row(h, z, y, buf, z_periodic, uwall):
     """Pre-collision populations of row (z, y): f_q(x) = f*_q(x - c_q).
 
@@ -56,12 +66,7 @@ def _gather_row(h, z, y, buf, z_periodic, uwall):
             if z_periodic:
                 zs = zs % nz
             else:
-                k = 0 if zs < 0 else 1
-                corr = 6.0 * W[q] * (FCX[q] * uwall[k, 0] + FCY[q] * uwall[k, 1])
-                src = h[OPP[q], z, y]
-                dst = buf[q]
-                for x in range(nx):
-                    dst[x] = src[x] + corr
+                bounce_back(h, q, z, y, zs, uwall, buf, 0, nx)
                 continue
         ys = y - CY[q]
         if ys < 0:

@@ -324,26 +324,32 @@ def correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
 @njit(cache=True, parallel=True)
 def sphere_totals(FL, dV, normals, radius, F, T):
     """Force and torque on each sphere: minus the sum of what its points spread."""
-    n = normals.shape[0]
     for s in prange(F.shape[0]):
-        f0 = f1 = f2 = t0 = t1 = t2 = 0.0
-        for p in range(n):
-            L = s * n + p
-            g0 = FL[L, 0] * dV
-            g1 = FL[L, 1] * dV
-            g2 = FL[L, 2] * dV
-            r0 = radius * normals[p, 0]
-            r1 = radius * normals[p, 1]
-            r2 = radius * normals[p, 2]
-            f0 += g0
-            f1 += g1
-            f2 += g2
-            t0 += r1 * g2 - r2 * g1
-            t1 += r2 * g0 - r0 * g2
-            t2 += r0 * g1 - r1 * g0
-        F[s, 0] = -f0
-        F[s, 1] = -f1
-        F[s, 2] = -f2
-        T[s, 0] = -t0
-        T[s, 1] = -t1
-        T[s, 2] = -t2
+        sphere_total(s, FL, dV, normals, radius, F, T)
+
+
+@njit(cache=True, inline="always")
+def sphere_total(s, FL, dV, normals, radius, F, T):
+    """Force and torque on sphere s: minus the sum of what its points spread."""
+    n = normals.shape[0]
+    f0 = f1 = f2 = t0 = t1 = t2 = 0.0
+    for p in range(n):
+        L = s * n + p
+        g0 = FL[L, 0] * dV
+        g1 = FL[L, 1] * dV
+        g2 = FL[L, 2] * dV
+        r0 = radius * normals[p, 0]
+        r1 = radius * normals[p, 1]
+        r2 = radius * normals[p, 2]
+        f0 += g0
+        f1 += g1
+        f2 += g2
+        t0 += r1 * g2 - r2 * g1
+        t1 += r2 * g0 - r0 * g2
+        t2 += r0 * g1 - r1 * g0
+    F[s, 0] = -f0
+    F[s, 1] = -f1
+    F[s, 2] = -f2
+    T[s, 0] = -t0
+    T[s, 1] = -t1
+    T[s, 2] = -t2

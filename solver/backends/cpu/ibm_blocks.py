@@ -1,0 +1,497 @@
+"""numba kernels of the immersed boundary on per-sphere blocks: the CPU's forcing step (the
+method: solver/ibm.py; the point-by-point kernels it replaces, kept as the reference and for the
+constraint inertia: ibm.py beside this file).
+
+The surface points of a sphere reach only the nodes of a box around it, at most
+(ceil(2 a_g) + m)^3 nodes (m the kernel's support). A step:
+
+1. `points_and_boxes`, in parallel over spheres: surface positions and velocities, support
+   indices and weights, the box of each sphere (the smallest that holds its supports) and its
+   points sorted by the first plane of their support.
+2. `bucket_spheres` and `cover_rows` (serial, per sphere): the spheres sorted by the first plane
+   of their box, and the x-range of every lattice row the boxes cover.
+3. `prepare_planes`, in parallel over z-planes: the force field, spread volumes and node mask
+   cleared on the ranges the previous step covered, the point volumes spread (row-sum scaling),
+   the nodes near a sphere's surface masked, and u* computed at the masked nodes.
+4. `correct`, in parallel over spheres: u* (and the spread volumes) copied from the lattice into
+   a block of the sphere's box (small enough for the first-level cache at a = 3), interpolated
+   at the points, the correction computed, force and torque summed.
+5. `spread_planes`, in parallel over z-planes: the corrections spread, each plane by one thread
+   from the points of the spheres whose box covers it.
+
+Four parallel regions a step for one forcing pass (two more per further pass), each with the
+work of its points; no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
+points. Interpolation sums a point's support in the reference kernel's order; a node's spread
+force is summed sphere by sphere (spheres in the order of their box's first plane, then index;
+a sphere's points by their support's first plane) instead of in the order of the points' first
+plane, and the weights come from another formula of the same kernel, so the forcing differs
+from the reference's by round-off. No sum depends on the thread count: spheres are
+independent, and each plane is written by one thread in an order fixed by the positions alone.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .fluid import CX, CY, CZ, FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row, bounce_back
+from .ibm import _dealt, delta1, sphere_total
+
+
+def block_size(radius: float, m: int) -> int:
+    """Edge of the block that holds every support of a sphere of input radius `radius`: the first
+    support index of a point at X is ceil(X - 1/2 - m/2), so over X in [x - a_g, x + a_g] the first
+    indices span at most ceil(2 a_g) + 1 values; one more for the round-off of X."""
+    return int(math.ceil(2.0 * radius)) + m + 1
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, origin, extent, porder, pstart, last_state,
+                     nt):
+    """Per sphere (parallel): X, Us = u_p + w_p x (X - x_p), first support index and 1-D weights of
+    every point (the reference's surface_state; the weights of its support_weights, the 3-point
+    kernel's from one square root per direction, `_weights`), the box origin and extent, and the
+    sphere's points sorted by the first plane of their support (porder[pstart[s, l]:pstart[s, l+1]]
+    start at box plane l; the spreading visits a plane's points only). A sphere whose position and
+    velocities equal those of the previous call (last_state, (ns, 9); a glued sphere) keeps what
+    that call computed. Returns the number of spheres with a non-finite position or a box wider
+    than bn: those are left out (extent 0)."""
+    ns = xc.shape[0]
+    n = normals.shape[0]
+    m = wts.shape[2]
+    hw = 0.5 * m
+    bad = 0
+    for t in prange(nt):
+        for s in range(t, ns, nt):
+            same = extent[s, 0] > 0
+            for d in range(3):
+                same = same and xc[s, d] == last_state[s, d] and vc[s, d] == last_state[s, 3 + d] \
+                    and wc[s, d] == last_state[s, 6 + d]
+                last_state[s, d] = xc[s, d]
+                last_state[s, 3 + d] = vc[s, d]
+                last_state[s, 6 + d] = wc[s, d]
+            if same:
+                continue
+            lo0 = lo1 = lo2 = 1 << 62
+            hi0 = hi1 = hi2 = -(1 << 62)
+            for p in range(n):
+                L = s * n + p
+                r0 = radius * normals[p, 0]
+                r1 = radius * normals[p, 1]
+                r2 = radius * normals[p, 2]
+                X[L, 0] = xc[s, 0] + r0
+                X[L, 1] = xc[s, 1] + r1
+                X[L, 2] = xc[s, 2] + r2
+                Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
+                Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
+                Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
+                for d in range(3):
+                    c = X[L, d] - 0.5
+                    if not (abs(c) < 1e15):
+                        c = 0.0  # non-finite: any index; the sphere is refused below
+                        bad += 1
+                        lo0 = -(1 << 40)
+                    first = int(math.ceil(c - hw))
+                    i0[L, d] = first
+                    _weights(first - c, kind, m, wts, L, d)
+                lo0 = min(lo0, i0[L, 0])
+                lo1 = min(lo1, i0[L, 1])
+                lo2 = min(lo2, i0[L, 2])
+                hi0 = max(hi0, i0[L, 0])
+                hi1 = max(hi1, i0[L, 1])
+                hi2 = max(hi2, i0[L, 2])
+            e0, e1, e2 = hi0 - lo0 + m, hi1 - lo1 + m, hi2 - lo2 + m
+            origin[s, 0] = lo0
+            origin[s, 1] = lo1
+            origin[s, 2] = lo2
+            if e0 > bn or e1 > bn or e2 > bn:
+                extent[s, 0] = extent[s, 1] = extent[s, 2] = 0
+                bad += 1
+                continue
+            extent[s, 0] = e0
+            extent[s, 1] = e1
+            extent[s, 2] = e2
+            # counting sort of the sphere's points by their support's first box plane
+            for l in range(bn + 1):
+                pstart[s, l] = 0
+            for p in range(n):
+                pstart[s, i0[s * n + p, 2] - lo2 + 1] += 1
+            for l in range(bn):
+                pstart[s, l + 1] += pstart[s, l]
+            for p in range(n):
+                L = s * n + p
+                l = i0[L, 2] - lo2
+                porder[s * n + pstart[s, l]] = L
+                pstart[s, l] += 1
+            for l in range(bn, 0, -1):
+                pstart[s, l] = pstart[s, l - 1]
+            pstart[s, 0] = 0
+    return bad
+
+
+@njit(cache=True)
+def cover_rows(origin, extent, nx, z_periodic, rows):
+    """rows[0, k, j] .. rows[1, k, j]: the x-range of lattice row (k, j) that the boxes cover
+    (the whole row where a box wraps around x); an uncovered row has rows[0] >= rows[1]. Expects
+    every row uncovered (prepare_planes leaves the previous step's so)."""
+    nz, ny = rows.shape[1], rows.shape[2]
+    for s in range(origin.shape[0]):
+        ex = extent[s, 0]
+        if ex == 0:
+            continue
+        ox = origin[s, 0] % nx
+        lo, hi = (ox, ox + ex) if ox + ex <= nx else (0, nx)
+        for lz in range(extent[s, 2]):
+            k = origin[s, 2] + lz
+            if z_periodic:
+                k = k % nz
+            elif k < 0 or k >= nz:
+                continue
+            for ly in range(extent[s, 1]):
+                j = (origin[s, 1] + ly) % ny
+                rows[0, k, j] = min(rows[0, k, j], lo)
+                rows[1, k, j] = max(rows[1, k, j], hi)
+
+
+@njit(cache=True, inline="always")
+def _weights(r0, kind, m, wts, L, d):
+    """wts[L, d, k] = delta(r0 + k), k < m: the 1-D kernel weights of a support whose first node is
+    at r0 (in (-m/2 - 1, -m/2]) from the point. The 3-point kernel of Roma et al. (1999) from one
+    square root: with x = r0 + 1 in (-1/2, 1/2], delta(x) = (1 + S)/3, S = sqrt(1 - 3 x^2), and its
+    outer branch (5 - 3|r| - sqrt(1 - 3 (1 - |r|)^2))/6 at r = x -+ 1 is (2 +- 3x - S)/6 with the same
+    S (delta1's values to round-off); Peskin's 4-point kernel through delta1."""
+    if kind == 0:
+        x = r0 + 1.0
+        S = math.sqrt(max(0.0, 1.0 - 3.0 * x * x))
+        wts[L, d, 0] = (2.0 + 3.0 * x - S) / 6.0
+        wts[L, d, 1] = (1.0 + S) / 3.0
+        wts[L, d, 2] = (2.0 - 3.0 * x - S) / 6.0
+    else:
+        for k in range(m):
+            wts[L, d, k] = delta1(r0 + k, kind)
+
+
+@njit(cache=True)
+def bucket_spheres(origin, extent, nz, z_periodic, bn, order, starts):
+    """Counting sort of the spheres by the first plane of their box: bucket b holds
+    order[starts[b]:starts[b+1]], b = oz mod nz (periodic) or oz + bn - 1 clipped (walls), so a
+    plane finds the boxes that may cover it in the buckets of the bn planes at and below it."""
+    nb = starts.shape[0] - 1
+    starts[:] = 0
+    for s in range(origin.shape[0]):
+        starts[_bucket(origin[s, 2], nz, z_periodic, bn, nb) + 1] += 1
+    for b in range(nb):
+        starts[b + 1] += starts[b]
+    fill = starts[:-1].copy()
+    for s in range(origin.shape[0]):
+        b = _bucket(origin[s, 2], nz, z_periodic, bn, nb)
+        order[fill[b]] = s
+        fill[b] += 1
+
+
+@njit(cache=True, inline="always")
+def _bucket(oz, nz, z_periodic, bn, nb):
+    if z_periodic:
+        return oz % nz
+    return min(max(oz + bn - 1, 0), nb - 1)
+
+
+@njit(cache=True, inline="always")
+def _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field):
+    """field[:, K] += what the points spread onto plane K: the spheres whose box covers K in bucket
+    order (first plane, then index), a sphere's points by their support's first plane (then
+    index). field has 3 components (F the point forces, spread as F dV) or one (the point volumes
+    dV, F not read)."""
+    nc, nz, ny, nx = field.shape
+    m = wts.shape[2]
+    nd = min(bn, nz) if z_periodic else bn
+    for d in range(nd - 1, -1, -1):
+        b = (K - d) % nz if z_periodic else K + bn - 1 - d
+        for p in range(starts[b], starts[b + 1]):
+            s = order[p]
+            ez = extent[s, 2]
+            l = K - origin[s, 2]
+            if z_periodic:
+                l = l % nz
+            elif l < 0:
+                continue
+            oxw = origin[s, 0] % nx
+            oyw = origin[s, 1] % ny
+            while l < ez:
+                # the points whose support has plane l of the box: first planes l - m + 1 .. l
+                for lz in range(max(0, l - m + 1), min(l, bn - 1) + 1):
+                    a = l - lz
+                    for q in range(pstart[s, lz], pstart[s, lz + 1]):
+                        L = porder[s * n + q]
+                        if nc == 3:
+                            f0 = F[L, 0] * dV
+                            f1 = F[L, 1] * dV
+                            f2 = F[L, 2] * dV
+                        else:
+                            f0 = dV
+                            f1 = f2 = 0.0
+                        j = oyw + i0[L, 1] - origin[s, 1]
+                        while j >= ny:
+                            j -= ny
+                        i = oxw + i0[L, 0] - origin[s, 0]
+                        while i >= nx:
+                            i -= nx
+                        wz = wts[L, 2, a]
+                        for bb in range(m):
+                            wzy = wz * wts[L, 1, bb]
+                            ii = i
+                            for c in range(m):
+                                dd = wzy * wts[L, 0, c]
+                                field[0, K, j, ii] += dd * f0
+                                if nc == 3:
+                                    field[1, K, j, ii] += dd * f1
+                                    field[2, K, j, ii] += dd * f2
+                                ii += 1
+                                if ii == nx:
+                                    ii = 0
+                            j += 1
+                            if j == ny:
+                                j = 0
+                if not z_periodic:
+                    break
+                l += nz
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def spread_planes(F, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field, nt):
+    """field += the point forces F spread, in parallel over planes (each written by one thread)."""
+    nz = field.shape[1]
+    n = porder.shape[0] // max(origin.shape[0], 1)
+    per = (nz + nt - 1) // nt
+    for slot in prange(per * nt):
+        K = _dealt(slot, per, nt)
+        if K >= nz:
+            continue
+        _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field)
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def prepare_planes(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn,
+                   uwall, g, ustar, xc, shell, mask, nt):
+    """Per plane (parallel): field, aux and mask cleared on the row ranges the previous step
+    covered (prev, left uncovered for the next step's cover_rows), the point volumes spread onto
+    aux (when it has a component: row-sum scaling), the nodes of the plane within `shell` (lo, hi:
+    squared distances) of a sphere's centre xc masked (a superset of its points' supports: a node
+    of a support is within m/2 sqrt(3) of a surface point, so within that of the surface), and
+    u* = (sum_q c_q f_q + g/2) / rho at the masked nodes, from the populations the next stream
+    delivers (the reference's velocity_at_marked, same arithmetic)."""
+    nq, nz, ny, nx = h.shape
+    na = aux.shape[0]
+    n = porder.shape[0] // max(origin.shape[0], 1)
+    per = (nz + nt - 1) // nt
+    for slot in prange(per * nt):
+        K = _dealt(slot, per, nt)
+        if K >= nz:
+            continue
+        for j in range(ny):
+            lo, hi = prev[0, K, j], prev[1, K, j]
+            if lo < hi:
+                prev[0, K, j] = nx
+                prev[1, K, j] = 0
+                field[0, K, j, lo:hi] = 0.0
+                field[1, K, j, lo:hi] = 0.0
+                field[2, K, j, lo:hi] = 0.0
+                mask[K, j, lo:hi] = 0
+                for q in range(na):
+                    aux[q, K, j, lo:hi] = 0.0
+        if na > 0:
+            # (the point forces are not read for a one-component field: any 2-D float array)
+            _spread_plane(K, wts[:, 0], dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn,
+                          aux)
+        _mark_shells(K, origin, extent, order, starts, z_periodic, bn, xc, shell, mask)
+        buf = np.empty((nq, nx), dtype=h.dtype)
+        for j in range(ny):
+            lo, hi = cur[0, K, j], cur[1, K, j]
+            if lo >= hi:
+                continue
+            # a wide range: the fluid's row gather (contiguous copies); a narrow one, its nodes
+            if 2 * (hi - lo) >= nx:
+                _gather_row(h, K, j, buf, z_periodic, uwall)
+            else:
+                _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
+            for i in range(lo, hi):
+                if not mask[K, j, i]:
+                    continue
+                drho = 0.0
+                jx = 0.0
+                jy = 0.0
+                jz = 0.0
+                for q in range(nq):
+                    f = buf[q, i]
+                    drho += f
+                    jx += CXF[q] * f
+                    jy += CYF[q] * f
+                    jz += CZF[q] * f
+                inv = 1.0 / (1.0 + drho)
+                ustar[0, K, j, i] = (jx + 0.5 * g[0]) * inv
+                ustar[1, K, j, i] = (jy + 0.5 * g[1]) * inv
+                ustar[2, K, j, i] = (jz + 0.5 * g[2]) * inv
+
+
+@njit(cache=True, inline="always")
+def _mark_shells(K, origin, extent, order, starts, z_periodic, bn, xc, shell, mask):
+    """mask[K] = 1 at the nodes of plane K within the shell of a sphere whose box covers it."""
+    nz, ny, nx = mask.shape
+    nd = min(bn, nz) if z_periodic else bn
+    for d in range(nd - 1, -1, -1):
+        b = (K - d) % nz if z_periodic else K + bn - 1 - d
+        for p in range(starts[b], starts[b + 1]):
+            s = order[p]
+            ez, ey, ex = extent[s, 2], extent[s, 1], extent[s, 0]
+            l = K - origin[s, 2]
+            if z_periodic:
+                l = l % nz
+            elif l < 0:
+                continue
+            ox = origin[s, 0] % nx
+            while l < ez:
+                dz = origin[s, 2] + l + 0.5 - xc[s, 2]
+                for ly in range(ey):
+                    dy = origin[s, 1] + ly + 0.5 - xc[s, 1]
+                    r2 = dz * dz + dy * dy
+                    if r2 > shell[1]:
+                        continue
+                    j = (origin[s, 1] + ly) % ny
+                    i = ox
+                    for lx in range(ex):
+                        dx = origin[s, 0] + lx + 0.5 - xc[s, 0]
+                        q2 = r2 + dx * dx
+                        if shell[0] <= q2 <= shell[1]:
+                            mask[K, j, i] = 1
+                        i += 1
+                        if i == nx:
+                            i = 0
+                if not z_periodic:
+                    break
+                l += nz
+
+
+@njit(cache=True, inline="always")
+def _gather_range(h, z, y, lo, hi, buf, z_periodic, uwall):
+    """buf[q, lo:hi] = the populations row (z, y) receives from the next stream: the CPU fluid's
+    row gather (solver/backends/cpu/fluid.py, _gather_row: halfway bounce-back with Ladd's
+    moving-wall term, same arithmetic) over part of the row."""
+    nq, nz, ny, nx = h.shape
+    for q in range(nq):
+        zs = z - CZ[q]
+        if zs < 0 or zs >= nz:
+            if z_periodic:
+                zs = zs % nz
+            else:
+                bounce_back(h, q, z, y, zs, uwall, buf, lo, hi)
+                continue
+        ys = y - CY[q]
+        if ys < 0:
+            ys += ny
+        elif ys >= ny:
+            ys -= ny
+        cx = CX[q]
+        for x in range(lo, hi):
+            xs = x - cx
+            if xs < 0:
+                xs += nx
+            elif xs >= nx:
+                xs -= nx
+            buf[q, x] = h[q, zs, ys, xs]
+
+
+@njit(cache=True, inline="always")
+def _run_from(v, m, n, out):
+    """out[c] = (v + c) mod n for c < m, for v >= 0 (a box's offset from its wrapped origin): no
+    division per point."""
+    while v >= n:
+        v -= n
+    for c in range(m):
+        out[c] = v
+        v += 1
+        if v == n:
+            v = 0
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf, scale, fraction, two_rho,
+            half_inv_rho, FL, dF, dV, normals, radius, F, T, last, nt):
+    """One direct-forcing correction per sphere (parallel). first: src is u*, interpolated into
+    Ustar, and aux (when it has a component) the spread point volumes, whose interpolation is the
+    row sum (scale = fraction / row sum); otherwise src is the spread force field, interpolated
+    into Uf. Then dF = 2 rho s_L (Us - (u* + Uf / (2 rho))) (Uf = 0 on the first pass) and FL +=
+    dF; with `last`, F and T on the sphere are minus the sum of FL dV (the reference's interpolate,
+    correction and sphere_totals, same arithmetic, reading the lattice as the reference does)."""
+    ns = origin.shape[0]
+    n = normals.shape[0]
+    m = wts.shape[2]
+    na = aux.shape[0] if first else 0
+    nz, ny, nx = src.shape[1], src.shape[2], src.shape[3]
+    for t in prange(nt):
+        ii = np.empty(4, dtype=np.int64)  # per thread, not per point
+        jj = np.empty(4, dtype=np.int64)
+        kk = np.empty(4, dtype=np.int64)
+        for s in range(t, ns, nt):
+            if extent[s, 0] == 0:
+                continue
+            oxw = origin[s, 0] % nx
+            oyw = origin[s, 1] % ny
+            ozw = origin[s, 2] % nz
+            for p in range(n):
+                L = s * n + p
+                _run_from(oxw + i0[L, 0] - origin[s, 0], m, nx, ii)
+                _run_from(oyw + i0[L, 1] - origin[s, 1], m, ny, jj)
+                if z_periodic:
+                    _run_from(ozw + i0[L, 2] - origin[s, 2], m, nz, kk)
+                else:
+                    for a in range(m):
+                        k = i0[L, 2] + a
+                        kk[a] = k if 0 <= k < nz else -1
+                s0 = 0.0
+                s1 = 0.0
+                s2 = 0.0
+                sa = 0.0
+                for a in range(m):
+                    k = kk[a]
+                    if k < 0:
+                        continue  # beyond a wall: not part of the support
+                    for b in range(m):
+                        j = jj[b]
+                        wzy = wts[L, 2, a] * wts[L, 1, b]
+                        for c in range(m):
+                            i = ii[c]
+                            d = wzy * wts[L, 0, c]
+                            s0 += d * src[0, k, j, i]
+                            s1 += d * src[1, k, j, i]
+                            s2 += d * src[2, k, j, i]
+                            if na > 0:
+                                sa += d * aux[0, k, j, i]
+                if first:
+                    Ustar[L, 0] = s0
+                    Ustar[L, 1] = s1
+                    Ustar[L, 2] = s2
+                    if na > 0:
+                        scale[L] = fraction / sa
+                    uf0 = uf1 = uf2 = 0.0
+                else:
+                    Uf[L, 0] = uf0 = s0
+                    Uf[L, 1] = uf1 = s1
+                    Uf[L, 2] = uf2 = s2
+                cc = two_rho * scale[L]
+                f0 = cc * (Us[L, 0] - (Ustar[L, 0] + half_inv_rho * uf0))
+                f1 = cc * (Us[L, 1] - (Ustar[L, 1] + half_inv_rho * uf1))
+                f2 = cc * (Us[L, 2] - (Ustar[L, 2] + half_inv_rho * uf2))
+                dF[L, 0] = f0
+                dF[L, 1] = f1
+                dF[L, 2] = f2
+                if first:
+                    FL[L, 0] = 0.0 + f0
+                    FL[L, 1] = 0.0 + f1
+                    FL[L, 2] = 0.0 + f2
+                else:
+                    FL[L, 0] += f0
+                    FL[L, 1] += f1
+                    FL[L, 2] += f2
+            if last:
+                sphere_total(s, FL, dV, normals, radius, F, T)

@@ -1,0 +1,124 @@
+"""The CPU's immersed boundary on per-sphere blocks (solver/backends/cpu/ibm_blocks.py) against the
+point-by-point reference kernels it replaces, the 3-point kernel's one-root weights against the
+kernel's definition, bit-reproducibility over thread counts, and the refusal of a non-finite
+sphere.
+
+Tolerance of the comparison with the reference: the two sum a node's spread force in another
+order (sphere by sphere instead of point by point) and compute the weights by another formula of
+the same kernel, so they differ by a few ulp of the largest term of a sum of 10-30 terms; measured
+below 1e-15 of the largest force, field value and residual over three steps; 1e-13 leaves a
+margin of 100 and still fails on any wrong node, weight or sphere (a missing contribution is
+O(1e-2) of the field)."""
+import math
+
+import numba
+import numpy as np
+import pytest
+
+from solver.backends.cpu.ibm_blocks import _weights, block_size
+from solver.config.settings import Forcing
+from solver.fluid import Fluid
+from solver.ibm import SphereBoundary, delta1
+from solver.surface import surface_points
+
+# three spheres: one whose support reaches the bottom wall, two across the periodic x and y faces
+# (one of them near the top wall)
+X = np.array([[5.3, 4.9, 3.2], [0.4, 9.8, 6.0], [11.7, 0.2, 8.6]])
+
+
+def _run(blocks, section, z_periodic, steps=3, x=X, seed=0):
+    rng = np.random.default_rng(seed)
+    v = 0.004 * rng.standard_normal(x.shape)
+    w = 0.001 * rng.standard_normal(x.shape)
+    fl = Fluid((12, 10, 12), 0.1, wall_velocity_top=(0.02, 0.0), z_periodic=z_periodic, force_field=True)
+    ib = SphereBoundary(2.6, Forcing.from_section(section), blocks=blocks)
+    out = []
+    for _ in range(steps):
+        F, T, r = ib.force(fl, x, v, w)
+        out.append((F, T, r, fl.field.copy()))
+        fl.step()
+    return out, ib
+
+
+@pytest.mark.parametrize("z_periodic", [False, True], ids=["walls", "periodic"])
+@pytest.mark.parametrize("section", [{"iterations": 2}, {"iterations": 1, "scaling": "row_sum"},
+                                     {"iterations": 3, "scaling": "row_sum"}],
+                         ids=["2-plain-passes", "row-sum", "3-row-sum-passes"])
+def test_blocks_give_the_reference_kernels_forcing(section, z_periodic):
+    ref, ib_ref = _run(False, section, z_periodic)
+    new, ib_new = _run(True, section, z_periodic)
+    assert ib_new.on_blocks and not ib_ref.on_blocks
+    for (F0, T0, r0, f0), (F1, T1, r1, f1) in zip(ref, new):
+        assert np.abs(F1 - F0).max() <= 1e-13 * np.abs(F0).max()
+        assert np.abs(T1 - T0).max() <= 1e-13 * np.abs(T0).max()
+        assert r1 == pytest.approx(r0, rel=1e-13)
+        assert np.abs(f1 - f0).max() <= 1e-13 * np.abs(f0).max()
+        assert np.count_nonzero(f1) == np.count_nonzero(f0)  # the same support, node for node
+
+
+def test_one_root_weights_are_the_three_point_kernel():
+    """The weights from one square root against delta1 (Roma et al. 1999) at every offset of a
+    support, and the kernel's defining moments: sum 1, first moment 0, sum of squares 1/2."""
+    wts = np.empty((1, 3, 3))
+    for c in np.linspace(-0.5, 0.5, 101) + 7.0:
+        first = math.ceil(c - 1.5)
+        _weights(first - c, 0, 3, wts, 0, 0)
+        ref = [delta1(first + k - c, 0) for k in range(3)]
+        assert np.abs(wts[0, 0] - ref).max() < 1e-15
+        r = first + np.arange(3) - c
+        assert wts[0, 0].sum() == pytest.approx(1.0, abs=1e-15)
+        assert (r * wts[0, 0]).sum() == pytest.approx(0.0, abs=1e-15)
+        assert (wts[0, 0] ** 2).sum() == pytest.approx(0.5, abs=1e-15)
+
+
+def test_every_support_fits_its_block():
+    """The block edge bounds the span of first support indices over a sphere at any offset."""
+    for a_g in (2.4619, 3.3, 5.5):
+        nrm, _ = surface_points(a_g, 0.7)
+        bn = block_size(a_g, 3)
+        for x in np.linspace(0.0, 1.0, 23):
+            first = np.ceil(x + a_g * nrm - 0.5 - 1.5)
+            assert (first.max(axis=0) - first.min(axis=0) + 3 <= bn).all()
+
+
+def test_a_glued_sphere_reuses_its_points_bit_for_bit():
+    """A sphere that has not moved keeps its points and weights from the step before: what it
+    gives equals what a boundary computing everything afresh gives, to the last bit."""
+    x = X.copy()
+    v = np.zeros_like(x)
+    w = np.zeros_like(x)
+    forcing = Forcing.from_section({"iterations": 1, "scaling": "row_sum"})
+    kept = SphereBoundary(2.6, forcing)
+    fl = Fluid((12, 10, 12), 0.1, wall_velocity_top=(0.02, 0.0), force_field=True)
+    for _ in range(3):
+        F0, T0, _ = kept.force(fl, x, v, w)
+        fresh = SphereBoundary(2.6, forcing)
+        field = fl.field.copy()
+        h = fl.h.copy()
+        F1, T1, _ = fresh.force(fl, x, v, w)  # overwrites the field with the same forcing
+        assert np.array_equal(F0, F1) and np.array_equal(T0, T1) and np.array_equal(field, fl.field)
+        assert np.array_equal(h, fl.h)
+        fl.step()
+
+
+def test_the_thread_count_changes_no_bit():
+    section = {"iterations": 2, "scaling": "row_sum"}
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one, _ = _run(True, section, False)
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+        many, _ = _run(True, section, False)
+    finally:
+        numba.set_num_threads(before)
+    for a, b in zip(one, many):
+        assert all(np.array_equal(p, q) for p, q in zip(a, b))
+
+
+def test_a_non_finite_sphere_is_refused_by_name():
+    x = X.copy()
+    x[1, 2] = np.nan
+    fl = Fluid((12, 10, 12), 0.1, force_field=True)
+    ib = SphereBoundary(2.6, Forcing.from_section({"iterations": 1, "scaling": "row_sum"}))
+    with pytest.raises(FloatingPointError, match="non-finite"):
+        ib.force(fl, x, np.zeros_like(x), np.zeros_like(x))
