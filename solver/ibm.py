@@ -45,8 +45,8 @@ backend once per step, the force and torque on them come back once.
 Blocks (the CPU backend; solver/backends/cpu/ibm_blocks.py). The supports of one sphere's points
 lie in a box of at most (ceil(2 a_g) + m)^3 nodes, so the step works sphere by sphere and plane
 by plane: the points, their weights and their order by support plane, per sphere; the force
-field cleared where the previous step spread, the point volumes spread, the nodes near a
-surface masked and u* computed there, per z-plane (each plane written by one thread, from the
+field cleared where the previous step spread, the point volumes spread and u* computed over
+the boxes' rows, per z-plane (each plane written by one thread, from the
 spheres whose box covers it); the interpolation, correction, force and torque, per sphere; the
 spreading, per z-plane. Four parallel regions a step for one forcing pass instead of one per
 array operation, no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
@@ -144,10 +144,6 @@ class SphereBoundary:
                     r[0] = fluid.nx
                     self.rows_covered.append(B.to_device(r, dtype=np.int64))
                 self.sstarts = B.empty((fluid.nz if fluid.z_periodic else fluid.nz + self.bn - 1) + 1, dtype=np.int64)
-                # the squared distances from a centre between which a node may be in a support: a
-                # support node is within m/2 sqrt(3) of a point (a margin for round-off)
-                reach = 0.5 * self.m * math.sqrt(3.0) + 1e-6
-                self.shell = np.array([max(0.0, self.a_g - reach) ** 2, (self.a_g + reach) ** 2])
             B.copy_into(fluid.field, 0.0)
             self._grid = grid
 
@@ -255,8 +251,7 @@ class SphereBoundary:
         B.ibm_cover_rows(self.origin, self.extent, fluid.nx, zp, cur)
         boxes = (self.i0, self.wts, self.porder, self.pstart, self.origin, self.extent, self.sorder, self.sstarts, zp,
                  self.bn)
-        B.ibm_prepare(fluid.h, prev, cur, fluid.field, self.aux, self.dV, *boxes, fluid.uwall, fluid.g, self.ustar, x,
-                      self.shell, self.mask)
+        B.ibm_prepare(fluid.h, prev, cur, fluid.field, self.aux, self.dV, *boxes, fluid.uwall, fluid.g, self.ustar)
         self.rows_covered.reverse()  # this step's rows are the next step's previous ones
         for it in range(self.iterations):
             B.ibm_correct(self.ustar if it == 0 else fluid.field, self.aux, it == 0, zp, self.origin, self.extent,

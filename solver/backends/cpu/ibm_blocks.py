@@ -10,9 +10,9 @@ The surface points of a sphere reach only the nodes of a box around it, at most
    points sorted by the first plane of their support.
 2. `bucket_spheres` and `cover_rows` (serial, per sphere): the spheres sorted by the first plane
    of their box, and the x-range of every lattice row the boxes cover.
-3. `prepare_planes`, in parallel over z-planes: the force field, spread volumes and node mask
-   cleared on the ranges the previous step covered, the point volumes spread (row-sum scaling),
-   the nodes near a sphere's surface masked, and u* computed at the masked nodes.
+3. `prepare_planes`, in parallel over z-planes: the force field and spread volumes cleared on
+   the ranges the previous step covered, the point volumes spread (row-sum scaling), and u*
+   computed on the covered ranges.
 4. `correct`, in parallel over spheres: u* (and the spread volumes) copied from the lattice into
    a block of the sphere's box (small enough for the first-level cache at a = 3), interpolated
    at the points, the correction computed, force and torque summed.
@@ -273,14 +273,12 @@ def spread_planes(F, dV, i0, wts, porder, pstart, origin, extent, order, starts,
 
 @njit(cache=True, parallel=True, boundscheck=False)
 def prepare_planes(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn,
-                   uwall, g, ustar, xc, shell, mask, nt):
-    """Per plane (parallel): field, aux and mask cleared on the row ranges the previous step
-    covered (prev, left uncovered for the next step's cover_rows), the point volumes spread onto
-    aux (when it has a component: row-sum scaling), the nodes of the plane within `shell` (lo, hi:
-    squared distances) of a sphere's centre xc masked (a superset of its points' supports: a node
-    of a support is within m/2 sqrt(3) of a surface point, so within that of the surface), and
-    u* = (sum_q c_q f_q + g/2) / rho at the masked nodes, from the populations the next stream
-    delivers (the reference's velocity_at_marked, same arithmetic)."""
+                   uwall, g, ustar, nt):
+    """Per plane (parallel): field and aux cleared on the row ranges the previous step covered
+    (prev, left uncovered for the next step's cover_rows), the point volumes spread onto aux (when
+    it has a component: row-sum scaling), and u* = (sum_q c_q f_q + g/2) / rho on the row ranges
+    this step covers (cur), from the populations the next stream delivers (the reference's
+    velocity_at_marked, same arithmetic, in contiguous loops along the row)."""
     nq, nz, ny, nx = h.shape
     na = aux.shape[0]
     n = porder.shape[0] // max(origin.shape[0], 1)
@@ -297,15 +295,14 @@ def prepare_planes(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin
                 field[0, K, j, lo:hi] = 0.0
                 field[1, K, j, lo:hi] = 0.0
                 field[2, K, j, lo:hi] = 0.0
-                mask[K, j, lo:hi] = 0
                 for q in range(na):
                     aux[q, K, j, lo:hi] = 0.0
         if na > 0:
             # (the point forces are not read for a one-component field: any 2-D float array)
             _spread_plane(K, wts[:, 0], dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn,
                           aux)
-        _mark_shells(K, origin, extent, order, starts, z_periodic, bn, xc, shell, mask)
         buf = np.empty((nq, nx), dtype=h.dtype)
+        acc = np.empty((4, nx))
         for j in range(ny):
             lo, hi = cur[0, K, j], cur[1, K, j]
             if lo >= hi:
@@ -315,61 +312,26 @@ def prepare_planes(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin
                 _gather_row(h, K, j, buf, z_periodic, uwall)
             else:
                 _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
+            # the moments along the row, each node's populations summed in the order q = 0..18
+            # (contiguous loops over x, as the fluid's row moments)
             for i in range(lo, hi):
-                if not mask[K, j, i]:
-                    continue
-                drho = 0.0
-                jx = 0.0
-                jy = 0.0
-                jz = 0.0
-                for q in range(nq):
+                acc[0, i] = 0.0
+                acc[1, i] = 0.0
+                acc[2, i] = 0.0
+                acc[3, i] = 0.0
+            for q in range(nq):
+                cxq, cyq, czq = CXF[q], CYF[q], CZF[q]
+                for i in range(lo, hi):
                     f = buf[q, i]
-                    drho += f
-                    jx += CXF[q] * f
-                    jy += CYF[q] * f
-                    jz += CZF[q] * f
-                inv = 1.0 / (1.0 + drho)
-                ustar[0, K, j, i] = (jx + 0.5 * g[0]) * inv
-                ustar[1, K, j, i] = (jy + 0.5 * g[1]) * inv
-                ustar[2, K, j, i] = (jz + 0.5 * g[2]) * inv
-
-
-@njit(cache=True, inline="always")
-def _mark_shells(K, origin, extent, order, starts, z_periodic, bn, xc, shell, mask):
-    """mask[K] = 1 at the nodes of plane K within the shell of a sphere whose box covers it."""
-    nz, ny, nx = mask.shape
-    nd = min(bn, nz) if z_periodic else bn
-    for d in range(nd - 1, -1, -1):
-        b = (K - d) % nz if z_periodic else K + bn - 1 - d
-        for p in range(starts[b], starts[b + 1]):
-            s = order[p]
-            ez, ey, ex = extent[s, 2], extent[s, 1], extent[s, 0]
-            l = K - origin[s, 2]
-            if z_periodic:
-                l = l % nz
-            elif l < 0:
-                continue
-            ox = origin[s, 0] % nx
-            while l < ez:
-                dz = origin[s, 2] + l + 0.5 - xc[s, 2]
-                for ly in range(ey):
-                    dy = origin[s, 1] + ly + 0.5 - xc[s, 1]
-                    r2 = dz * dz + dy * dy
-                    if r2 > shell[1]:
-                        continue
-                    j = (origin[s, 1] + ly) % ny
-                    i = ox
-                    for lx in range(ex):
-                        dx = origin[s, 0] + lx + 0.5 - xc[s, 0]
-                        q2 = r2 + dx * dx
-                        if shell[0] <= q2 <= shell[1]:
-                            mask[K, j, i] = 1
-                        i += 1
-                        if i == nx:
-                            i = 0
-                if not z_periodic:
-                    break
-                l += nz
+                    acc[0, i] += f
+                    acc[1, i] += cxq * f
+                    acc[2, i] += cyq * f
+                    acc[3, i] += czq * f
+            for i in range(lo, hi):
+                inv = 1.0 / (1.0 + acc[0, i])
+                ustar[0, K, j, i] = (acc[1, i] + 0.5 * g[0]) * inv
+                ustar[1, K, j, i] = (acc[2, i] + 0.5 * g[1]) * inv
+                ustar[2, K, j, i] = (acc[3, i] + 0.5 * g[2]) * inv
 
 
 @njit(cache=True, inline="always")
