@@ -109,7 +109,12 @@ def checkpoint_options(interval, ms):
 localrules: figures, all, validation, analyse, figure, numbers, trade, book, book_methods
 CASES = load_cases()
 if config.get("cases"):
-    # a subset: the figures whose cases it holds, and their numbers
+    # a subset: the figures whose cases it holds, and their numbers; a name that is no case is
+    # refused here, before any job (it would fail late, inside a rule)
+    unknown = sorted(set(config["cases"]) - set(CASES))
+    if unknown:
+        raise SceneError(f"config cases: unknown case(s) {', '.join(map(str, unknown))}; "
+                         f"allowed: {', '.join(CASES)}")
     CASES = {n: c for n, c in CASES.items() if n in config["cases"] or c.get("same_as") in config["cases"]}
 RUN = {name: c.get("same_as", name) for name, c in CASES.items()}  # figure name -> run that serves it
 BEDS = {name: f"seed{c['bed_seed']}_layers{c['extra_layers']}" for name, c in CASES.items()}

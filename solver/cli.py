@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -32,6 +33,15 @@ def _budget_option(parser):
                              "exit 3; the same command resumes (a cluster job's time limit less a margin)")
 
 
+def _force_option(parser):
+    parser.add_argument("--force", action="store_true", help="replace an existing output (refused otherwise)")
+
+
+def _resume_option(parser):
+    parser.add_argument("--resume-other-code", action="store_true",
+                        help="resume a checkpoint that other solver code wrote (refused otherwise)")
+
+
 STARTED = time.monotonic()  # the command's start: a time budget counts its start-up too
 
 
@@ -42,11 +52,13 @@ def _parser() -> argparse.ArgumentParser:
     r = sub.add_parser("run", help="run a scene and write its dataset (netCDF)")
     r.add_argument("scene", help="scene YAML file, or the name of a scene in config/scenes/")
     r.add_argument("-o", "--output", required=True, help="output netCDF file")
+    _force_option(r)
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scene key, e.g. --set fluid.nu=0.05 (repeatable)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.add_argument("--checkpoint", help="checkpoint file (default OUT.ckpt when the scene sets checkpoint.interval); "
                                         "a run finding one of its own scene resumes from it")
+    _resume_option(r)
     _backend_option(r)
     _budget_option(r)
     c = sub.add_parser("check", help="validate a scene and print what it implies, without running")
@@ -85,6 +97,8 @@ def _parser() -> argparse.ArgumentParser:
     cs.add_argument("--no-progress", action="store_true")
     _backend_option(cs)
     _budget_option(cs)
+    _resume_option(cs)
+    _force_option(cs)
     lad = sub.add_parser("ladder", help="the error each fidelity profile carries: dense-array drag against Sangani-Acrivos")
     lad.add_argument("--profile", action="append", help="profile of config/profiles.yaml (repeatable; default all)")
     lad.add_argument("--no-variants", action="store_true", help="without the forcing variants of config/ladder.yaml")
@@ -130,23 +144,69 @@ def _print_warnings(scene: dict, stream=None) -> None:
         print(f"warning: {w}", file=stream or sys.stderr)
 
 
+def _check_outputs(outputs: dict, inputs: list) -> None:
+    """Every path a command will write, checked before its first step: not a directory, in a
+    directory that exists and is writable, distinct from each other and from the run's inputs
+    (the scene file, the bed); refused by option name (exit 2)."""
+    seen = {}
+    ins = {Path(i).resolve() for i in inputs}
+    for opt, path in outputs.items():
+        path = Path(path)
+        real = path.resolve()
+        if path.is_dir():
+            raise SceneError(f"{opt} {path} is a directory; name a file")
+        parent = real.parent
+        if not parent.is_dir():
+            raise SceneError(f"{opt} {path}: the directory {parent} does not exist")
+        try:  # the writer makes a temporary file beside the output and renames it: try that
+            tempfile.NamedTemporaryFile(dir=parent, prefix=".probe-").close()
+        except OSError as exc:
+            raise SceneError(f"{opt} {path} cannot be written: {exc.strerror or exc}") from None
+        if real in ins:
+            raise SceneError(f"{opt} {path} is an input of the run; name another file")
+        if real in seen:
+            raise SceneError(f"{opt} {path} is also {seen[real]}; name another file")
+        seen[real] = opt
+
+
 def cmd_run(args) -> int:
-    from .contract.files import write_netcdf
-    from .errors import InstabilityError, TimeBudgetExhausted
-    from .run.checkpoint import remove
-    from .run.loop import run_scene
+    from .contract.files import output_lock
     from .scene import load_scene
 
     scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set + _backend_set(args))
     _print_warnings(scene)
     out = Path(args.output)
+    if args.checkpoint and not scene["checkpoint"]["interval"]:
+        raise SceneError(f"--checkpoint {args.checkpoint}: the scene writes no checkpoints (checkpoint.interval = 0); "
+                         f"set --set checkpoint.interval=STEPS")
     cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
+    inputs = [args.scene] if isinstance(args.scene, str) and Path(args.scene).is_file() else []
+    inputs += [p["bed"]["path"]] if (p := scene.get("particles")) and p.get("bed") else []
+    _check_outputs({"-o/--output": out, **({"--checkpoint": Path(cp)} if cp else {})}, inputs)
+    if out.exists() and not getattr(args, "force", False):
+        raise SceneError(f"-o/--output {out} exists; --force replaces it")
     budget = getattr(args, "time_budget", None)
+    if budget is not None and not budget >= 0:
+        raise SceneError(f"--time-budget {budget}: allowed: seconds >= 0")
     if budget is not None and not cp:
         raise SceneError("--time-budget needs checkpoints: set checkpoint.interval (or --checkpoint)")
     try:
+        with output_lock(out):
+            return _run_and_write(args, scene, out, cp, budget)
+    except BlockingIOError:
+        raise SceneError(f"-o/--output {out}: another run is writing it (it holds {out}.lock)") from None
+
+
+def _run_and_write(args, scene, out, cp, budget) -> int:
+    from .contract.files import write_netcdf
+    from .errors import InstabilityError, TimeBudgetExhausted
+    from .run.checkpoint import remove
+    from .run.loop import run_scene
+
+    try:
         ds = run_scene(scene, progress=not args.no_progress, checkpoint_path=cp,
-                       deadline=None if budget is None else STARTED + budget)
+                       deadline=None if budget is None else STARTED + budget,
+                       resume_other_code=getattr(args, "resume_other_code", False))
     except TimeBudgetExhausted as exc:
         print(f"stopped: {exc}; run the same command again to resume", file=sys.stderr)
         return 3
@@ -164,9 +224,23 @@ def cmd_run(args) -> int:
     return 0
 
 
-def cmd_case(args) -> int:
+def _bed_height(path) -> float:
+    """The bed height of a bed dataset (python -m solver bed), or a refusal that names the file."""
     import xarray as xr
 
+    if not Path(path).is_file():
+        raise SceneError(f"--bed {path}: no such file (make one with python -m solver bed -o {path})")
+    try:
+        with xr.open_dataset(path) as ds:
+            return float(ds.attrs["bed_height"])
+    except KeyError:
+        raise SceneError(f"--bed {path} is not a bed dataset (no bed_height: make one with python -m solver bed)") \
+            from None
+    except (OSError, ValueError, RuntimeError) as exc:
+        raise SceneError(f"--bed {path} cannot be read as netCDF ({' '.join(str(exc).split())})") from None
+
+
+def cmd_case(args) -> int:
     from .cases import bed_config_overrides, case_scene, get, load_cases, load_profiles
     from .contract.files import write_netcdf
     from .particles.bed import generate, load_bed_config
@@ -176,14 +250,23 @@ def cmd_case(args) -> int:
         raise SceneError("case: give -o OUT.nc (or --print-scene)")
     case = get(args.case, load_cases(), "case")
     prof = get(args.profile, load_profiles(), "profile")
+    if args.lengths_of:
+        get(args.lengths_of, load_profiles(), "profile")  # refused before anything is written
     out = args.output or "case.nc"
-    bed = args.bed
-    if bed is None:  # the case's own bed, made once next to the output
+    if args.output:
+        _check_outputs({"-o/--output": Path(out)}, [args.bed] if args.bed else [])
+        if Path(out).exists() and not args.force:
+            raise SceneError(f"-o/--output {out} exists; --force replaces it")
+    bed, h = args.bed, None
+    if bed is None:  # the case's own bed, made once next to the output (in memory for --print-scene)
         bed = str(Path(out).with_name(Path(out).stem + ".bed.nc"))
         if not Path(bed).exists():
-            write_netcdf(generate(load_bed_config(bed_config_overrides(case, prof)), progress=not args.no_progress), bed)
-    with xr.open_dataset(bed) as ds:
-        h = float(ds.attrs["bed_height"])
+            made = generate(load_bed_config(bed_config_overrides(case, prof)), progress=not args.no_progress)
+            if args.print_scene:
+                h = float(made.attrs["bed_height"])
+            else:
+                write_netcdf(made, bed)
+    h = _bed_height(bed) if h is None else h
     scene = load_scene(case_scene(args.case, args.profile, bed, h, args.lengths_of), args.set + _backend_set(args))
     if args.print_scene:
         print(dump_scene(scene), end="")
@@ -254,6 +337,13 @@ def cmd_calibrate(args) -> int:
     # the forcing options go through the scene schema's particles.ibm section: same ranges, same refusals
     forcing = Forcing.from_section({"kernel": args.kernel, "iterations": args.iterations, "spacing": args.spacing,
                                     "scaling": args.scaling, "fraction": args.fraction})
+    bad = [f"--a {args.a}: allowed: a finite radius >= 1 lattice spacing" for _ in [0] if not 1.0 <= args.a < 1e3]
+    bad += [f"--nu {args.nu}: allowed: a finite viscosity > 0 (tau = 3 nu + 1/2 > 1/2)" for _ in [0]
+            if not 0.0 < args.nu < 1e3]
+    bad += [f"--box {args.box}: allowed: a box side > 2 (in radii: the array's spheres must not overlap)" for _ in [0]
+            if not 2.0 < args.box < 1e3]
+    if bad:
+        raise SceneError(bad)
     m = calibrate(args.a, args.nu, args.dtype, forcing, args.box, backend=_backend_or_default(args))
     add_entry(m, calibrate_command(args.a, args.nu, args.dtype, forcing, box=args.box))
     print(f"a = {m['a']:.4f} for a_g = {m['a_g']:.4f} (a - a_g = {m['a'] - m['a_g']:.4f}); "

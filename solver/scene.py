@@ -105,6 +105,10 @@ def physics_problems(scene: dict) -> list[str]:
             f"'limits.mach_max' = {lim['mach_max']}; lower the speed or refine the lattice")
     if lim["mach_abort"] < lim["mach_max"]:
         problems.append(f"'limits.mach_abort' = {lim['mach_abort']} is below 'limits.mach_max' = {lim['mach_max']}")
+    cp, out = scene["checkpoint"]["interval"], scene["output"]["interval"]
+    if cp and out and cp % out:
+        problems.append(f"'checkpoint.interval' = {cp} is not a multiple of 'output.interval' = {out} (a resumed run "
+                        f"would sample at other steps); allowed: a multiple of {out}")
     init = scene["initial"]
     if init["kind"] == "taylor_green":
         d = scene["domain"]
@@ -139,10 +143,10 @@ def envelope_findings(scene: dict) -> tuple[list[str], list[str]]:
 
 
 def scene_warnings(scene: dict) -> list[str]:
-    """What a runnable scene should be told: the envelope's warnings, and its refusals when
-    limits.envelope = warn."""
+    """What a runnable scene should be told: the envelope's warnings, its refusals when
+    limits.envelope = warn, and a sphere forcing its own periodic image."""
     refuse, warn = envelope_findings(scene)
-    return (refuse if scene["limits"]["envelope"] == "warn" else []) + warn
+    return (refuse if scene["limits"]["envelope"] == "warn" else []) + warn + sphere_checks.scene_warnings(scene)
 
 
 def _available_memory() -> int | None:
@@ -175,7 +179,9 @@ def load_scene(source: str | os.PathLike | dict, overrides: list[str] | None = N
         try:
             raw = read_yaml_file(path)
         except YAMLError as exc:
-            raise SceneError(f"{path}: not valid YAML ({exc})") from None
+            raise SceneError(f"{path}: not valid YAML ({' '.join(str(exc).split())})") from None
+        except (UnicodeDecodeError, OSError) as exc:
+            raise SceneError(f"{path}: not a readable YAML text file ({exc.__class__.__name__}: {exc})") from None
     if not isinstance(raw, dict):
         raise SceneError("a scene must be a YAML mapping of sections")
     raw = apply_overrides(raw, overrides)

@@ -20,7 +20,7 @@ properties:
                max_collisions_per_step]
     properties:
       restitution: {type: number, exclusiveMinimum: 0, maximum: 1}
-      friction: {type: number, minimum: 0}
+      friction: {type: number, minimum: 0, x-infinite: true}
       dt: {type: number, exclusiveMinimum: 0, maximum: 0.1}
       v_elastic: {type: number, minimum: 0}
       rest_speed: {type: number, exclusiveMinimum: 0}

@@ -13,7 +13,7 @@ $defs:
       Re: {type: number, exclusiveMinimum: 0, maximum: 5, description: target particle Reynolds number}
       density_ratio: {type: number, exclusiveMinimum: 1}
       restitution: {type: number, minimum: 0, maximum: 1}
-      friction: {type: number, minimum: 0, description: "friction coefficient mu (.inf: always sticking)"}
+      friction: {type: number, minimum: 0, x-infinite: true, description: "friction coefficient mu (.inf: always sticking)"}
       lubrication: {type: boolean}
       eps: {type: number, exclusiveMinimum: 0, description: lubrication saturation gap, radii}
       delta: {type: number, exclusiveMinimum: 0, description: lubrication cutoff gap, radii}

@@ -203,7 +203,7 @@ properties:
         properties:
           enabled: {type: boolean, default: false}
           restitution: {type: number, minimum: 0, maximum: 1, default: 1.0, description: normal restitution e}
-          friction: {type: number, minimum: 0, default: 0.1, description: "friction mu (.inf: always sticking)"}
+          friction: {type: number, minimum: 0, default: 0.1, x-infinite: true, description: "friction mu (.inf: always sticking)"}
           v_elastic:
             type: number
             minimum: 0

@@ -145,7 +145,7 @@ properties:
     required: [restitution, friction, v_elastic, max_per_step, bed]
     properties:
       restitution: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1}}
-      friction: {type: array, minItems: 1, items: {type: number, minimum: 0}}
+      friction: {type: array, minItems: 1, items: {type: number, minimum: 0, x-infinite: true}}
       v_elastic: {type: array, minItems: 1, items: {type: number, minimum: 0}}
       max_per_step: {$ref: "#/$defs/count"}
       bed: {type: object, description: "keys of config/bed.yaml (dotted for its pour section), validated by its schema"}

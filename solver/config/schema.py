@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import copy
 import functools
+import math
 from pathlib import Path
 from typing import Any
 
@@ -98,9 +99,54 @@ def fill_defaults(instance: dict, schema: dict) -> dict:
 
 
 def problems(instance: Any, schema: dict, prefix: str = "") -> list[str]:
-    """Every refusal of instance by schema, in key order."""
+    """Every refusal of instance by schema, in key order, and every number that is not finite
+    where the schema does not allow it (`non_finite`)."""
     errors = sorted(_validator(schema).iter_errors(instance), key=lambda e: list(map(str, e.absolute_path)))
-    return [prefix + format_error(e) for e in errors]
+    return [prefix + format_error(e) for e in errors] + [prefix + p for p in non_finite(instance, schema)]
+
+
+def _resolved(sub: dict, root: dict) -> tuple[dict, dict]:
+    """A subschema with its $ref followed (within the schema, '#/...', or into another schema
+    file, 'name.schema.yaml#/...'), and the root its own references are relative to."""
+    while isinstance(sub, dict) and "$ref" in sub:
+        where, _, pointer = sub["$ref"].partition("#")
+        if where:
+            root = load_schema(where)
+        node = root
+        for part in filter(None, pointer.split("/")):
+            node = node[part]
+        sub = node
+    return (sub if isinstance(sub, dict) else {}), root
+
+
+def non_finite(instance: Any, schema: dict, path: str = "", root: dict | None = None) -> list[str]:
+    """JSON Schema's ranges let NaN through (every comparison with it is false), and infinity
+    through any one-sided range: so every number of a config must be finite, NaN never allowed,
+    an infinity only where its key's schema says `x-infinite: true` (a friction coefficient,
+    'always sticking'). JSON Schema's integers also admit 100.0; a float where the schema wants an
+    integer is refused too. Returns the refusals, each naming the key."""
+    root = schema if root is None else root
+    schema, root = _resolved(schema, root)
+    out = []
+    if isinstance(instance, float) and math.isfinite(instance) and schema.get("type") == "integer":
+        # JSON Schema counts 100.0 as an integer; a count of steps or nodes given so is a slip
+        out.append(f"'{path}' = {instance!r} must be an integer (write {int(instance)})" if instance.is_integer()
+                   else f"'{path}' = {instance!r} must be an integer")
+    elif isinstance(instance, float) and not math.isfinite(instance):
+        if math.isnan(instance) or not schema.get("x-infinite"):
+            where = f"'{path}'" if path else "the value"
+            out.append(f"{where} = {instance!r} is not a finite number; allowed: {describe_allowed(schema) or 'a number'},"
+                       f" finite")
+    elif isinstance(instance, dict):
+        props, extra = schema.get("properties", {}), schema.get("additionalProperties")
+        for k, v in instance.items():
+            sub = props.get(k, extra if isinstance(extra, dict) else {})
+            out += non_finite(v, sub, f"{path}.{k}" if path else str(k), root)
+    elif isinstance(instance, list):
+        items = schema.get("items")
+        for i, v in enumerate(instance):
+            out += non_finite(v, items if isinstance(items, dict) else {}, f"{path}.{i}" if path else str(i), root)
+    return out
 
 
 def validate_structure(instance: Any, schema: dict | None = None) -> dict:

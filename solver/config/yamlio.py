@@ -7,7 +7,17 @@ import yaml
 
 
 class _Loader(yaml.SafeLoader):
-    """YAML loader that reads 1e-5 as a number (YAML 1.2), where PyYAML's 1.1 rules need 1.0e-5."""
+    """YAML loader that reads 1e-5 as a number (YAML 1.2), where PyYAML's 1.1 rules need 1.0e-5,
+    and refuses a key given twice in one mapping (PyYAML keeps the last silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(None, None, f"duplicate key {key!r}", key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
 
 
 _Loader.add_implicit_resolver(

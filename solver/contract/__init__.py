@@ -5,6 +5,6 @@
   `check` tells whether a dataset keeps to it;
 - `measures`: the derived physics both sides need (gamma0, Re, theta, k*, bed height), computed
   here once;
-- `files`: the one atomic writer (netCDF, CSV, text, pickles) and provenance.
+- `files`: the one atomic writer (netCDF, CSV, text, numeric arrays) and provenance.
 
 analysis/ imports this package and nothing else of the solver (tests/architecture)."""

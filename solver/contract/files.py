@@ -2,10 +2,11 @@
 provenance every dataset carries. This is the project's one atomic writer."""
 from __future__ import annotations
 
+import contextlib
 import csv
+import fcntl
 import json
 import os
-import pickle
 import subprocess
 import tempfile
 from pathlib import Path
@@ -34,6 +35,12 @@ def provenance() -> dict:
     return {"solver_version": __version__, "git_revision": git_revision()}
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def atomic_write(path, write, fsync: bool = False) -> Path:
     """write(tmp) to a temporary file in the target directory, then os.replace it onto path; the
     temporary is removed on failure. With fsync the data reach the disk before the rename (a
@@ -44,6 +51,7 @@ def atomic_write(path, write, fsync: bool = False) -> Path:
     os.close(fd)
     try:
         write(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; an output is the user's as any file
         if fsync:
             with open(tmp, "rb") as fh:
                 os.fsync(fh.fileno())
@@ -53,6 +61,26 @@ def atomic_write(path, write, fsync: bool = False) -> Path:
             os.unlink(tmp)
         raise
     return path
+
+
+@contextlib.contextmanager
+def output_lock(path):
+    """Hold an exclusive lock on path's `.lock` file beside it for as long as a run writes path: a
+    second run to the same output is refused (BlockingIOError) instead of racing it. The kernel
+    drops the lock when the process ends, however it ends, so a killed run leaves none held."""
+    lock = Path(path).with_name(Path(path).name + ".lock")
+    fh = open(lock, "a")
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        fh.close()
+        raise
+    try:
+        yield lock
+    finally:
+        with contextlib.suppress(OSError):
+            lock.unlink()
+        fh.close()
 
 
 def stale_temporaries(path) -> list[Path]:
@@ -87,10 +115,11 @@ def write_json(data, path: str | os.PathLike) -> Path:
     return write_text(json.dumps(data, indent=1), path)
 
 
-def write_pickle(obj, path: str | os.PathLike) -> Path:
-    """A pickle, synced to disk before it replaces the old file (checkpoints)."""
+def write_arrays(arrays: dict, path: str | os.PathLike) -> Path:
+    """Numeric arrays in one .npz file (numpy's zip of .npy, read back with allow_pickle=False:
+    nothing in it can execute), synced to disk before it replaces the old file (checkpoints)."""
     def write(tmp):
         with open(tmp, "wb") as fh:
-            pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
+            np.savez(fh, **arrays)
 
     return atomic_write(path, write, fsync=True)

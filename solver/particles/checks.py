@@ -9,6 +9,7 @@ import numpy as np
 
 from ..calibration.table import a_g_for_scene
 from ..config.enums import SphereKind
+from ..config.settings import Forcing
 from ..errors import SceneError
 from .layout import read_bed
 
@@ -90,3 +91,21 @@ def scene_problems(scene: dict) -> list[str]:
     except SceneError as exc:
         problems.extend(f"'particles.radius': {m}" for m in exc.problems)
     return problems
+
+
+def scene_warnings(scene: dict) -> list[str]:
+    """What a runnable scene with spheres should be told: a sphere whose forcing reaches its own
+    periodic image (its supports span 2 a_g + m nodes, more than a periodic side), so that its
+    surface points force the fluid of their own image too."""
+    p = scene.get("particles")
+    if not p:
+        return []
+    try:
+        a_g = a_g_for_scene(scene)
+    except SceneError:
+        return []  # refused elsewhere
+    span = 2 * a_g + Forcing.of_scene(scene).delta.support
+    d = scene["domain"]
+    sides = [("nx", d["nx"]), ("ny", d["ny"])] + ([("nz", d["nz"])] if scene["boundaries"]["z"] == "periodic" else [])
+    return [f"'domain.{k}' = {n} is below a sphere's forcing span 2 a_g + m = {span:.3g}: each sphere forces its own "
+            f"periodic image" for k, n in sides if n < span]

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time
 
+import numpy as np
 import xarray as xr
 from tqdm.auto import tqdm
 
@@ -27,12 +28,25 @@ def _bar_postfix(step, gamma):
     return {"t*gamma": f"{step.time * gamma:.2f}"} if gamma else {}
 
 
-def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline: float | None = None) -> xr.Dataset:
+def _check_spheres(step) -> None:
+    """A sphere whose position or velocity is not finite stops the run like an unstable fluid."""
+    sp = step.spheres
+    if sp is None:
+        return
+    for name, a in (("position", sp.x), ("velocity", sp.v), ("angular velocity", sp.w)):
+        bad = ~np.isfinite(a).all(axis=1)
+        if bad.any():
+            raise InstabilityError(step.fluid.time, f"non-finite sphere {name} (spheres {np.flatnonzero(bad)[:8].tolist()})")
+
+
+def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline: float | None = None,
+              resume_other_code: bool = False) -> xr.Dataset:
     """Run a validated scene (solver/scene.py) and return its dataset. With checkpoint_path and
     checkpoint.interval > 0, checkpoint and resume (module docstring). With a deadline (a
     time.monotonic() value: a cluster job's limit less a margin) the run stops at the first
     checkpoint after it, writes the checkpoint and raises TimeBudgetExhausted, so that a job ends
-    cleanly before it is killed and its resubmission resumes from there."""
+    cleanly before it is killed and its resubmission resumes from there. resume_other_code: resume
+    a checkpoint that other solver code wrote (refused otherwise: solver/run/checkpoint.py)."""
     info = scene_info(scene)
     step = Stepper(scene)
     fl = step.fluid
@@ -45,7 +59,7 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
     gamma = scene["run"]["shear_rate_nominal"]
     rec = Recorder(step, scene)
     wall_before = 0.0
-    resumed = ckpt.load(checkpoint_path, scene, step, rec) if cp_every else None
+    resumed = ckpt.load(checkpoint_path, scene, step, rec, other_code=resume_other_code) if cp_every else None
     if resumed is None:
         rec.sample()
         if snap:
@@ -63,12 +77,16 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
                 n = min(n, snap - t % snap)
             if cp_every:
                 n = min(n, cp_every - t % cp_every)
-            step(n, residual=(t + n) % every == 0 or t + n == steps)
+            try:
+                step(n, residual=(t + n) % every == 0 or t + n == steps)
+            except FloatingPointError as exc:  # the forcing found a sphere it cannot place
+                raise InstabilityError(fl.time, str(exc)) from exc
             bar.update(n)
             if progress and gamma:
                 bar.set_postfix(_bar_postfix(step, gamma), refresh=False)
             if fl.time % check == 0 or fl.time == steps:
                 fl.check_stability(abort)
+                _check_spheres(step)
             if fl.time % every == 0 or fl.time == steps:
                 rec.sample()
             if snap and fl.time % snap == 0:
