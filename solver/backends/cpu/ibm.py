@@ -62,16 +62,21 @@ def surface_state(xc, vc, wc, normals, radius, X, Us):
     n = normals.shape[0]
     for s in prange(xc.shape[0]):
         for p in range(n):
-            L = s * n + p
-            r0 = radius * normals[p, 0]
-            r1 = radius * normals[p, 1]
-            r2 = radius * normals[p, 2]
-            X[L, 0] = xc[s, 0] + r0
-            X[L, 1] = xc[s, 1] + r1
-            X[L, 2] = xc[s, 2] + r2
-            Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
-            Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
-            Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
+            surface_point(s, p, s * n + p, xc, vc, wc, normals, radius, X, Us)
+
+
+@njit(cache=True, inline="always")
+def surface_point(s, p, L, xc, vc, wc, normals, radius, X, Us):
+    """Point p of sphere s (index L): its position and rigid-body velocity."""
+    r0 = radius * normals[p, 0]
+    r1 = radius * normals[p, 1]
+    r2 = radius * normals[p, 2]
+    X[L, 0] = xc[s, 0] + r0
+    X[L, 1] = xc[s, 1] + r1
+    X[L, 2] = xc[s, 2] + r2
+    Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
+    Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
+    Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
 
 
 @njit(cache=True, parallel=True)
@@ -217,6 +222,32 @@ def _wrapped(first, m, n, out):
             v = 0
 
 
+@njit(cache=True, inline="always")
+def interp_point(u, aux, na, L, wts, ii, jj, kk, m):
+    """u (3 components) and, when na > 0, aux[0] interpolated at point L over its support nodes
+    kk x jj x ii (kk[a] < 0: a plane beyond a wall, not part of the support)."""
+    s0 = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    sa = 0.0
+    for a in range(m):
+        k = kk[a]
+        if k < 0:
+            continue
+        for b in range(m):
+            j = jj[b]
+            wzy = wts[L, 2, a] * wts[L, 1, b]
+            for c in range(m):
+                i = ii[c]
+                d = wzy * wts[L, 0, c]
+                s0 += d * u[0, k, j, i]
+                s1 += d * u[1, k, j, i]
+                s2 += d * u[2, k, j, i]
+                if na > 0:
+                    sa += d * aux[0, k, j, i]
+    return s0, s1, s2, sa
+
+
 @njit(cache=True, parallel=True, boundscheck=False)
 def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
     """out[L] = sum over the support of u(x) delta(x - X_L), and the same for the scalar fields
@@ -229,28 +260,13 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
     for blk in prange((n + BLOCK - 1) // BLOCK):
         ii = np.empty(4, dtype=np.int64)  # per block of points, not per point
         jj = np.empty(4, dtype=np.int64)
+        kk = np.empty(4, dtype=np.int64)
         for L in range(blk * BLOCK, min(n, (blk + 1) * BLOCK)):
             _wrapped(i0[L, 0], m, nx, ii)
             _wrapped(i0[L, 1], m, ny, jj)
-            s0 = 0.0
-            s1 = 0.0
-            s2 = 0.0
-            sa = 0.0
             for a in range(m):
-                k = _plane(i0[L, 2] + a, nz, z_periodic)
-                if k < 0:
-                    continue
-                for b in range(m):
-                    j = jj[b]
-                    wzy = wts[L, 2, a] * wts[L, 1, b]
-                    for c in range(m):
-                        i = ii[c]
-                        d = wzy * wts[L, 0, c]
-                        s0 += d * u[0, k, j, i]
-                        s1 += d * u[1, k, j, i]
-                        s2 += d * u[2, k, j, i]
-                        if na > 0:
-                            sa += d * aux[0, k, j, i]
+                kk[a] = _plane(i0[L, 2] + a, nz, z_periodic)
+            s0, s1, s2, sa = interp_point(u, aux, na, L, wts, ii, jj, kk, m)
             out[L, 0] = s0
             out[L, 1] = s1
             out[L, 2] = s2

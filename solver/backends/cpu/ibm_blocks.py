@@ -36,7 +36,7 @@ import numpy as np
 from numba import njit, prange
 
 from .fluid import CX, CY, CZ, FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row, bounce_back
-from .ibm import _dealt, delta1, sphere_total
+from .ibm import _dealt, delta1, interp_point, sphere_total, surface_point
 
 
 def block_size(radius: float, m: int) -> int:
@@ -77,15 +77,7 @@ def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, orig
             hi0 = hi1 = hi2 = -(1 << 62)
             for p in range(n):
                 L = s * n + p
-                r0 = radius * normals[p, 0]
-                r1 = radius * normals[p, 1]
-                r2 = radius * normals[p, 2]
-                X[L, 0] = xc[s, 0] + r0
-                X[L, 1] = xc[s, 1] + r1
-                X[L, 2] = xc[s, 2] + r2
-                Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
-                Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
-                Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
+                surface_point(s, p, L, xc, vc, wc, normals, radius, X, Us)
                 for d in range(3):
                     c = X[L, d] - 0.5
                     if not (abs(c) < 1e15):
@@ -410,25 +402,7 @@ def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf,
                     for a in range(m):
                         k = i0[L, 2] + a
                         kk[a] = k if 0 <= k < nz else -1
-                s0 = 0.0
-                s1 = 0.0
-                s2 = 0.0
-                sa = 0.0
-                for a in range(m):
-                    k = kk[a]
-                    if k < 0:
-                        continue  # beyond a wall: not part of the support
-                    for b in range(m):
-                        j = jj[b]
-                        wzy = wts[L, 2, a] * wts[L, 1, b]
-                        for c in range(m):
-                            i = ii[c]
-                            d = wzy * wts[L, 0, c]
-                            s0 += d * src[0, k, j, i]
-                            s1 += d * src[1, k, j, i]
-                            s2 += d * src[2, k, j, i]
-                            if na > 0:
-                                sa += d * aux[0, k, j, i]
+                s0, s1, s2, sa = interp_point(src, aux, na, L, wts, ii, jj, kk, m)
                 if first:
                     Ustar[L, 0] = s0
                     Ustar[L, 1] = s1
