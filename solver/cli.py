@@ -144,10 +144,11 @@ def _print_warnings(scene: dict, stream=None) -> None:
         print(f"warning: {w}", file=stream or sys.stderr)
 
 
-def _check_outputs(outputs: dict, inputs: list) -> None:
+def _check_outputs(outputs: dict, inputs: list, replace: bool = False) -> None:
     """Every path a command will write, checked before its first step: not a directory, in a
     directory that exists and is writable, distinct from each other and from the run's inputs
-    (the scene file, the bed); refused by option name (exit 2)."""
+    (the scene file, the bed); the first (the output) not there already unless `replace`
+    (--force); refused by option name (exit 2)."""
     seen = {}
     ins = {Path(i).resolve() for i in inputs}
     for opt, path in outputs.items():
@@ -166,6 +167,8 @@ def _check_outputs(outputs: dict, inputs: list) -> None:
             raise SceneError(f"{opt} {path} is an input of the run; name another file")
         if real in seen:
             raise SceneError(f"{opt} {path} is also {seen[real]}; name another file")
+        if not seen and path.exists() and not replace:
+            raise SceneError(f"{opt} {path} exists; --force replaces it")
         seen[real] = opt
 
 
@@ -182,9 +185,8 @@ def cmd_run(args) -> int:
     cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
     inputs = [args.scene] if isinstance(args.scene, str) and Path(args.scene).is_file() else []
     inputs += [p["bed"]["path"]] if (p := scene.get("particles")) and p.get("bed") else []
-    _check_outputs({"-o/--output": out, **({"--checkpoint": Path(cp)} if cp else {})}, inputs)
-    if out.exists() and not getattr(args, "force", False):
-        raise SceneError(f"-o/--output {out} exists; --force replaces it")
+    _check_outputs({"-o/--output": out, **({"--checkpoint": Path(cp)} if cp else {})}, inputs,
+                   replace=getattr(args, "force", False))
     budget = getattr(args, "time_budget", None)
     if budget is not None and not budget >= 0:
         raise SceneError(f"--time-budget {budget}: allowed: seconds >= 0")
@@ -254,9 +256,7 @@ def cmd_case(args) -> int:
         get(args.lengths_of, load_profiles(), "profile")  # refused before anything is written
     out = args.output or "case.nc"
     if args.output:
-        _check_outputs({"-o/--output": Path(out)}, [args.bed] if args.bed else [])
-        if Path(out).exists() and not args.force:
-            raise SceneError(f"-o/--output {out} exists; --force replaces it")
+        _check_outputs({"-o/--output": Path(out)}, [args.bed] if args.bed else [], replace=args.force)
     bed, h = args.bed, None
     if bed is None:  # the case's own bed, made once next to the output (in memory for --print-scene)
         bed = str(Path(out).with_name(Path(out).stem + ".bed.nc"))

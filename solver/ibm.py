@@ -110,7 +110,7 @@ class SphereBoundary:
             self.dF = B.empty((N, 3))
             self.i0 = B.empty((N, 3), dtype=np.int64)
             self.wts = B.empty((N, 3, self.m))
-            self.order = B.empty(N, dtype=np.int64)
+            self.order = B.empty(0 if self.on_blocks else N, dtype=np.int64)
             # plain forcing scales every point by 1; row-sum scaling fills this each step
             self.scale = B.to_device(np.ones(N))
             self.rows = B.empty((N, 1 if self.forcing.scaled else 0))
@@ -131,7 +131,7 @@ class SphereBoundary:
         if self._grid != grid:
             nb = fluid.nz if fluid.z_periodic else fluid.nz + self.m - 1
             self.starts = B.empty(nb + 1, dtype=np.int64)
-            self.mask = B.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
+            self.mask = B.zeros((0, 0, 0) if self.on_blocks else (fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
             self.ustar = B.zeros((3, fluid.nz, fluid.ny, fluid.nx))
             # the spread point volumes, only where the scaling needs them
             self.aux = B.zeros((1 if self.forcing.scaled else 0, fluid.nz, fluid.ny, fluid.nx))
@@ -247,7 +247,9 @@ class SphereBoundary:
         if bad:
             raise FloatingPointError(f"{bad} sphere(s) with a non-finite position or a surface beyond its block: "
                                      f"positions {np.asarray(x)[np.asarray(self.extent)[:, 0] == 0].tolist()[:4]}")
-        B.ibm_bucket(self.origin, self.extent, fluid.nz, zp, self.bn, self.sorder, self.sstarts)
+        # spheres bucketed by their box's first plane as points are by their support's (a box is
+        # a support of bn planes), so a plane finds the boxes that may cover it
+        B.bucket_by_plane(self.origin, self.bn, fluid.nz, zp, self.sorder, self.sstarts)
         B.ibm_cover_rows(self.origin, self.extent, fluid.nx, zp, cur)
         boxes = (self.i0, self.wts, self.porder, self.pstart, self.origin, self.extent, self.sorder, self.sstarts, zp,
                  self.bn)

@@ -107,8 +107,6 @@ class CpuBackend:
     def ibm_points(self, *args) -> int:
         return KB.points_and_boxes(*args, numba.get_num_threads())
 
-    def ibm_bucket(self, *args):
-        KB.bucket_spheres(*args)
 
     def ibm_cover_rows(self, *args):
         KB.cover_rows(*args)

@@ -8,8 +8,9 @@ The surface points of a sphere reach only the nodes of a box around it, at most
 1. `points_and_boxes`, in parallel over spheres: surface positions and velocities, support
    indices and weights, the box of each sphere (the smallest that holds its supports) and its
    points sorted by the first plane of their support.
-2. `bucket_spheres` and `cover_rows` (serial, per sphere): the spheres sorted by the first plane
-   of their box, and the x-range of every lattice row the boxes cover.
+2. The spheres sorted by the first plane of their box (the reference's bucket_by_plane, a box
+   being a support of bn planes), and `cover_rows` (serial) the x-range of every lattice row
+   the boxes cover.
 3. `prepare_planes`, in parallel over z-planes: the force field and spread volumes cleared on
    the ranges the previous step covered, the point volumes spread (row-sum scaling), and u*
    computed on the covered ranges.
@@ -162,31 +163,6 @@ def _weights(r0, kind, m, wts, L, d):
     else:
         for k in range(m):
             wts[L, d, k] = delta1(r0 + k, kind)
-
-
-@njit(cache=True)
-def bucket_spheres(origin, extent, nz, z_periodic, bn, order, starts):
-    """Counting sort of the spheres by the first plane of their box: bucket b holds
-    order[starts[b]:starts[b+1]], b = oz mod nz (periodic) or oz + bn - 1 clipped (walls), so a
-    plane finds the boxes that may cover it in the buckets of the bn planes at and below it."""
-    nb = starts.shape[0] - 1
-    starts[:] = 0
-    for s in range(origin.shape[0]):
-        starts[_bucket(origin[s, 2], nz, z_periodic, bn, nb) + 1] += 1
-    for b in range(nb):
-        starts[b + 1] += starts[b]
-    fill = starts[:-1].copy()
-    for s in range(origin.shape[0]):
-        b = _bucket(origin[s, 2], nz, z_periodic, bn, nb)
-        order[fill[b]] = s
-        fill[b] += 1
-
-
-@njit(cache=True, inline="always")
-def _bucket(oz, nz, z_periodic, bn, nb):
-    if z_periodic:
-        return oz % nz
-    return min(max(oz + bn - 1, 0), nb - 1)
 
 
 @njit(cache=True, inline="always")
