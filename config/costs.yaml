@@ -17,10 +17,14 @@ ms_per_step:
     quick: 15
     quick_a4: 31         # case B's run (8906 steps in 306 s, 34 ms), 2026-12-16, x0.92
     long: 15             # quick's numerics
+    steady: 15           # quick's numerics
+    steady_a4: 31        # quick_a4's numerics
     paper: 60            # a = 6: 286 spheres on 120 x 60 x 120 (66 ms before the blocks; B+: 330, B-: 242 spheres)
   cuda:                  # unmeasured (no GPU at hand yet); the issue's target for case B at the paper's settings
     smoke: 1.0
     quick: 1.0
     quick_a4: 1.0
     long: 1.0
+    steady: 1.0
+    steady_a4: 1.0
     paper: 0.6

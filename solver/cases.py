@@ -156,7 +156,8 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
             "ibm": copy.deepcopy(prof.get("ibm", {})),
             "bed": {"path": str(bed_path)},
             "collisions": {"enabled": True, "restitution": case["restitution"], "friction": case["friction"]},
-            "lubrication": {"enabled": bool(case["lubrication"]), "delta": case["delta"], "eps": case["eps"]},
+            "lubrication": {"enabled": bool(case["lubrication"]), "delta": lubrication_delta(case, prof),
+                            "eps": case["eps"]},
         },
         "diagnostics": {"profiles": True, "average_from": int(run_window(case, prof)[0]),
                         "snapshot_interval": interval * max(1, steps // interval // snaps) if snaps else 0},
@@ -165,6 +166,15 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
         "output": {"interval": interval},
         "limits": _given(prof, "mach_max"),
     }
+
+
+def lubrication_delta(case: dict, prof: dict) -> float:
+    """The case's lubrication cutoff delta (radii), raised to the profile's lubrication_delta_min
+    lattice spacings where it sets one: the paper's delta = 0.2a is 1.2 spacings at its a = 6
+    ("delta = 0.2a", Sec. III), and on a coarse grid the same 0.2a would fall below the gap the
+    lattice resolves, so that gaps in between get neither resolved nor modelled lubrication."""
+    a = float(prof["a"])
+    return max(float(case["delta"]), prof["lubrication_delta_min"] / a) if "lubrication_delta_min" in prof else case["delta"]
 
 
 def _given(prof: dict, key: str) -> dict:

@@ -38,3 +38,12 @@ properties:
         dtype: {$ref: "scene.schema.yaml#/properties/fluid/properties/dtype"}
         ibm: {$ref: "scene.schema.yaml#/properties/particles/properties/ibm"}
         mach_max: {$ref: "scene.schema.yaml#/properties/limits/properties/mach_max"}
+        lubrication_delta_min:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 16
+          description: >
+            the lubrication cutoff delta is at least this many lattice spacings (the case's delta,
+            in radii, where that is larger): the paper's 0.2a is 1.2 spacings at a = 6, and on a
+            coarser grid 0.2a falls below the gap the lattice resolves
+            (the stability map's resolved_gap), leaving gaps in between with neither
