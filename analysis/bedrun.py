@@ -75,12 +75,7 @@ def mean_profiles(ds: xr.Dataset, win=None, phi_min: float = 0.025) -> dict:
     return out
 
 
-def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
-    """phi'(t): the solids flux phi u_px integrated over z at each sample, per unit width, in
-    units of gamma0 a^2 (Figs. 8, 14)."""
-    a = float(ds.attrs["a"])
-    dz = float(ds.z[1] - ds.z[0])
-    return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
+flux_series = measures.flux_series  # phi'(t) per gamma0 a^2 (Figs. 8, 14), as the run's criterion reads it
 
 
 def solids_flow_rate(ds: xr.Dataset, gamma0: float, win=None) -> float:

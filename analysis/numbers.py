@@ -14,6 +14,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
+from solver.contract import measures
 from solver.contract.files import write_csv
 
 from . import bedrun, onset, settings
@@ -34,7 +35,8 @@ def case_numbers(ds: xr.Dataset) -> dict:
     mob = ds.fixed.values == 0
     ux = ds.velocity.values[win][:, mob, 0]
     Fs = bedrun.force_star(ds)
-    flux, flux_err = onset.flux_with_error(ds, g0, settings.load()["onset"]["blocks"])
+    flux, flux_err = onset.flux_with_error(ds, g0)
+    st = measures.stationarity(ds)
     steps = int(ds.attrs["steps_done"])
     start = float(ds.attrs.get("average_from", 0))
     return {
@@ -44,9 +46,10 @@ def case_numbers(ds: xr.Dataset) -> dict:
         # the run and its averaging window in both time scales (1/gamma0 and a^2/nu)
         "run_gamma0_t": steps * g0, "run_viscous_t": steps * nu / a**2,
         "average_from_gamma0_t": start * g0, "average_from_viscous_t": start * nu / a**2,
-        # the developed-flow criterion the run recorded (ours; solver/contract/measures.py::development)
-        "developed": bool(ds.attrs.get("developed", 0)), "not_developed_because": ds.attrs.get("not_developed_because", ""),
-        **{k: float(ds[k]) for k in ("profile_residual", "gamma0_drift", "bed_height_drift", "k_star_drift") if k in ds},
+        # the development criterion (ours; solver/contract/measures.py::development): the run's,
+        # or for a run made before it, the same function on what the run stored
+        "developed": st["developed"], "not_developed_because": st["because"],
+        **{k: st[k] for k in ("profile_residual", *measures.STATIONARITY)},
         "solids_flow_rate_stderr": flux_err,
         "gamma0": s["gamma0"], "Re": s["Re"], "theta": s["theta"], "k_star_mean": k["mean"], "k_star_std": k["std"], "n_p": k["n_p"],
         "total_k_star_mean": k["total_mean"], "total_k_star_rms": float(k["n_p"] * k["std"]),

@@ -17,24 +17,16 @@ import math
 import numpy as np
 import xarray as xr
 
+from solver.contract import measures
+
 from . import bedrun
 
 
-def mean_and_error(series: np.ndarray, blocks: int) -> tuple[float, float]:
-    """Mean of a series and the standard error of that mean from `blocks` contiguous block means
-    (NaN error when the series is shorter than the blocks)."""
-    s = np.asarray(series, dtype=float)
-    if s.size < blocks:
-        return float(s.mean()) if s.size else math.nan, math.nan
-    means = [b.mean() for b in np.array_split(s, blocks)]
-    return float(s.mean()), float(np.std(means, ddof=1) / math.sqrt(blocks))
-
-
-def flux_with_error(ds: xr.Dataset, gamma0: float, blocks: int) -> tuple[float, float]:
-    """The run's mean solids flux over its averaging window (bedrun.solids_flow_rate) and its
-    standard error."""
-    win = bedrun.window(ds).values
-    return mean_and_error(bedrun.flux_series(ds, gamma0)[win], blocks)
+def flux_with_error(ds: xr.Dataset, gamma0: float) -> tuple[float, float]:
+    """The run's mean solids flux over its averaging window (bedrun.solids_flow_rate) and the
+    standard error of that mean the run's stationarity statistics hold (blocks of at least twice
+    the flux's integrated autocorrelation time: solver/contract/stationarity.py)."""
+    return bedrun.solids_flow_rate(ds, gamma0), measures.stationarity(ds)["flux_stderr"]
 
 
 def critical_interval(points, threshold: float, sigmas: float) -> dict:

@@ -5,9 +5,6 @@ onset:
   # 0.0326 (Fig. 8), the smallest flux the paper calls "somewhat significant" being of that
   # order (Fig. 14 between theta = 0.10 and 0.15), fixed before any sweep was read
   flux_threshold: 3.3e-3
-  # the uncertainty of a run's mean flux: the standard error of this many block means over its
-  # averaging window (blocks longer than the flux's correlation time make it honest)
-  blocks: 5
   # a run is surely mobile (immobile) when its flux minus (plus) this many standard errors is
   # above (below) the threshold; the interval widens to the nearest sure points
   sigmas: 2.0

@@ -113,11 +113,10 @@ def velocities_figure(plt, data):
 def sweep_points(data, series_of, x_of) -> dict:
     """{series: [(x, phi', its standard error), ...] sorted by x}: each run's mean solids flux
     per gamma0 a^2 over its averaging window, with the error of analysis/onset.py."""
-    blocks = settings.load()["onset"]["blocks"]
     series = {}
     for ds in data.values():
         s = bedrun.shear_numbers(ds)
-        q, e = onset.flux_with_error(ds, s["gamma0"], blocks)
+        q, e = onset.flux_with_error(ds, s["gamma0"])
         series.setdefault(series_of(ds), []).append((x_of(s), q, e))
     return {k: sorted(v) for k, v in sorted(series.items())}
 

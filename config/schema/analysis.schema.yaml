@@ -8,10 +8,9 @@ properties:
   onset:
     type: object
     additionalProperties: false
-    required: [flux_threshold, blocks, sigmas]
+    required: [flux_threshold, sigmas]
     properties:
       flux_threshold: {type: number, exclusiveMinimum: 0, description: "phi'/(gamma0 a^2) above which a bed is mobile"}
-      blocks: {type: integer, minimum: 2, description: block means for the standard error of a run's mean flux}
       sigmas: {type: number, exclusiveMinimum: 0, description: standard errors that make a point surely (im)mobile}
   exceedance:
     type: object

@@ -9,6 +9,8 @@
 #   spheres    a scene with particles
 #   bed        particle scenes with diagnostics.profiles (the sheared beds of the paper)
 #   results    bed runs that completed: the paper's dimensionless numbers (solver/contract/measures.py)
+#   stationarity  bed runs that completed: the averaging window's statistics and trends
+#   halves     bed runs made before the stationarity group: its drifts by window halves
 #   snapshots  diagnostics.snapshot_interval > 0
 #   fields     output.fields: the final fluid fields
 #   timing     every run: what the time loop cost
@@ -69,12 +71,40 @@ datasets:
                long_name: "mean particle kinetic energy <k_p*> = <|u_p|^2> / 2 / (a gamma0)^2 over all n_p spheres of the bed (Fig. 5)"}
       profile_residual: {group: results, dims: [], units: "1",
                          long_name: "rms deviation of the averaged interstitial profile from its line over the fit range, per gamma0 times the range (ours)"}
-      gamma0_drift: {group: results, dims: [], units: "1",
+      # bed runs made before the stationarity group (its trends replace these drifts by halves)
+      gamma0_drift: {group: halves, dims: [], units: "1",
                      long_name: "change of the fitted shear rate from the averaging window's first half to its second, per gamma0 (ours)"}
-      bed_height_drift: {group: results, dims: [], units: a,
+      bed_height_drift: {group: halves, dims: [], units: a,
                          long_name: "change of the bed height over the averaging window, linear fit (ours)"}
-      k_star_drift: {group: results, dims: [], units: "1",
+      k_star_drift: {group: halves, dims: [], units: "1",
                      long_name: "change of <k_p*> from the averaging window's first half to its second, per its window mean (ours)"}
+      # the averaging window's statistics (solver/contract/stationarity.py, measures.development; ours)
+      window_start_gamma0: {group: stationarity, dims: [], units: 1/gamma0, long_name: start of the averaging window}
+      window_length_gamma0: {group: stationarity, dims: [], units: 1/gamma0, long_name: length of the averaging window}
+      k_star_stderr: {group: stationarity, dims: [], units: "1",
+                  long_name: "standard error of the window mean of <k_p*>, from blocks of at least twice its autocorrelation time"}
+      k_star_tau: {group: stationarity, dims: [], units: time steps, long_name: "integrated autocorrelation time of <k_p*> over the window"}
+      k_star_n_eff: {group: stationarity, dims: [], units: "1", long_name: "independent samples of <k_p*> in the window (samples / autocorrelation time)"}
+      k_star_trend: {group: stationarity, dims: [], units: "1", long_name: "change of <k_p*> over the window by its least-squares trend, per its window mean"}
+      k_star_trend_stderr: {group: stationarity, dims: [], units: "1", long_name: "standard error of k_star_trend"}
+      flux_stderr: {group: stationarity, dims: [], units: "1",
+                  long_name: "standard error of the window mean of the solids flux phi'/(gamma0 a^2), from blocks of at least twice its autocorrelation time"}
+      flux_tau: {group: stationarity, dims: [], units: time steps, long_name: "integrated autocorrelation time of the solids flux phi'/(gamma0 a^2) over the window"}
+      flux_n_eff: {group: stationarity, dims: [], units: "1", long_name: "independent samples of the solids flux phi'/(gamma0 a^2) in the window (samples / autocorrelation time)"}
+      flux_trend: {group: stationarity, dims: [], units: "1", long_name: "change of the solids flux phi'/(gamma0 a^2) over the window by its least-squares trend, per its window mean or flux_floor"}
+      flux_trend_stderr: {group: stationarity, dims: [], units: "1", long_name: "standard error of flux_trend"}
+      gamma0_stderr: {group: stationarity, dims: [], units: per time step,
+                  long_name: "standard error of the window mean of the fitted shear-rate series gamma0_t, from blocks of at least twice its autocorrelation time"}
+      gamma0_tau: {group: stationarity, dims: [], units: time steps, long_name: "integrated autocorrelation time of the fitted shear-rate series gamma0_t over the window"}
+      gamma0_n_eff: {group: stationarity, dims: [], units: "1", long_name: "independent samples of the fitted shear-rate series gamma0_t in the window (samples / autocorrelation time)"}
+      gamma0_trend: {group: stationarity, dims: [], units: "1", long_name: "change of the fitted shear-rate series gamma0_t over the window by its least-squares trend, per gamma0"}
+      gamma0_trend_stderr: {group: stationarity, dims: [], units: "1", long_name: "standard error of gamma0_trend"}
+      bed_height_stderr: {group: stationarity, dims: [], units: a,
+                  long_name: "standard error of the window mean of the bed height, from blocks of at least twice its autocorrelation time"}
+      bed_height_tau: {group: stationarity, dims: [], units: time steps, long_name: "integrated autocorrelation time of the bed height over the window"}
+      bed_height_n_eff: {group: stationarity, dims: [], units: "1", long_name: "independent samples of the bed height in the window (samples / autocorrelation time)"}
+      bed_height_trend: {group: stationarity, dims: [], units: a, long_name: "change of the bed height over the window by its least-squares trend"}
+      bed_height_trend_stderr: {group: stationarity, dims: [], units: a, long_name: "standard error of bed_height_trend"}
       snapshot_pressure: {group: snapshots, dims: [snapshot_time, z, x], units: lattice pressure units,
                           long_name: fluid pressure c_s^2 (rho - 1) on the mid y-plane}
       snapshot_velocity: {group: snapshots, dims: [snapshot_time, component, z, x], units: *V,

@@ -276,24 +276,68 @@ properties:
             description: >
               rms deviation of the averaged interstitial profile from its fitted line over the fit
               range, per gamma0 times the range's height (a developed Couette layer is linear)
-          gamma0_drift:
-            type: number
-            exclusiveMinimum: 0
-            default: 0.05
-            description: change of the fitted shear rate from the window's first half to its second, per gamma0
-          bed_height_drift:
+          gamma0_trend:
             type: number
             exclusiveMinimum: 0
             default: 0.1
-            description: change of the bed height over the window (linear fit), in radii
-          k_star_drift:
+            description: >
+              change of the fitted shear rate over the window (its least-squares trend times the
+              window's length), per gamma0
+          bed_height_trend:
             type: number
             exclusiveMinimum: 0
-            default: 0.25
+            default: 0.1
+            description: change of the bed height over the window (least-squares trend), in radii
+          k_star_trend:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.5
             description: >
-              change of <k_p*> from the window's first half to its second, per its mean over the
-              window: a k* growing linearly from zero since the start of the run gives 1/3 when the
-              window is the run's second half
+              change of <k_p*> over the window (least-squares trend times the window's length),
+              per its mean over the window: a k* growing linearly from zero since the start of
+              the run gives 2/3 when the window is the run's second half
+          flux_trend:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.5
+            description: >
+              change of the solids flux phi'/(gamma0 a^2) over the window (least-squares trend),
+              per its window mean or per flux_floor, whichever is larger
+          flux_floor:
+            type: number
+            exclusiveMinimum: 0
+            default: 3.3e-3
+            description: >
+              the flux below which a change is measured against this floor instead of the mean (the
+              onset threshold of config/analysis.yaml): a near-immobile bed's relative change of a
+              near-zero flux is no drift
+          sigmas:
+            type: number
+            exclusiveMinimum: 0
+            default: 2.0
+            description: >
+              a drift counts only when it is also beyond this many of its standard errors (the
+              trend's, with the residuals' autocorrelation time: solver/contract/stationarity.py)
+          n_eff_min:
+            type: number
+            minimum: 0
+            default: 10.0
+            description: >
+              the fewest independent samples (window samples over their integrated
+              autocorrelation time) of <k_p*> and of the flux for a window to average them
+          start_min_gamma0:
+            type: number
+            minimum: 0
+            default: 95.0
+            description: >
+              the window starts no earlier than this, in 1/gamma0: the paper's "starting at
+              t = 100/gamma" (Sec. IV A), less 5% because a profile sets its window in the nominal
+              1/gamma and gamma0 departs from that by a few percent
+          window_min_gamma0:
+            type: number
+            minimum: 0
+            default: 95.0
+            description: the window lasts at least this, in 1/gamma0 (the paper's "until (at least) 200/gamma", less 5%)
       snapshot_interval:
         type: integer
         minimum: 0

@@ -18,9 +18,14 @@ Everything is read from the dataset: its variables, and the scene stored in its 
 """
 from __future__ import annotations
 
+import math
+from pathlib import Path
+
 import numpy as np
 import xarray as xr
 import yaml
+
+from . import stationarity as st
 
 
 def scene_of(ds: xr.Dataset) -> dict:
@@ -106,51 +111,106 @@ def k_star(ds: xr.Dataset, gamma0: float) -> np.ndarray:
     return ds.kp_mean.values * (n_mobile / n_p) / (a * gamma0) ** 2
 
 
-def _halves(values: np.ndarray) -> tuple[float, float]:
-    """Means of the first and second half of a series (finite values only)."""
-    v = np.asarray(values, dtype=float)
-    h = len(v) // 2
-    return float(np.nanmean(v[:max(h, 1)])), float(np.nanmean(v[h:]))
+def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
+    """phi'(t): the solids flux phi u_px integrated over z at each sample, per unit width, in
+    units of gamma0 a^2 (Figs. 8, 14: "the solids flow rate per unit width ... phi'")."""
+    a = float(ds.attrs["a"])
+    dz = float(ds.z[1] - ds.z[0])
+    return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
+
+
+SCENE_SCHEMA = Path(__file__).resolve().parents[2] / "config" / "schema" / "scene.schema.yaml"
+
+
+def developed_limits(ds: xr.Dataset) -> dict:
+    """The limits of the development criterion: the scene's diagnostics.developed, with the scene
+    schema's defaults for keys a dataset made before they existed does not hold."""
+    props = yaml.safe_load(SCENE_SCHEMA.read_text())["properties"]["diagnostics"]["properties"]["developed"]
+    return {**{k: v["default"] for k, v in props["properties"].items()},
+            **scene_of(ds)["diagnostics"].get("developed", {})}
+
+
+# the series whose window statistics every bed run reports, and the dataset variables of them
+# (the contract's group `stationarity`)
+SERIES = ("k_star", "flux", "gamma0", "bed_height")
+STATIONARITY = ("window_start_gamma0", "window_length_gamma0",
+                *(f"{s}_{q}" for s in SERIES for q in ("stderr", "tau", "n_eff", "trend", "trend_stderr")))
 
 
 def development(ds: xr.Dataset, gamma0: float, fit_z: tuple[float, float], gamma_t: np.ndarray,
                 k: np.ndarray) -> dict:
     """Whether the flow above the bed was developed and the bed stationary over the averaging
-    window: a criterion of ours (the paper gives none; it runs to ~300/gamma0 and averages from
-    ~100/gamma0, Sec. IV A). Four measures, each against its limit in the scene's
-    diagnostics.developed section:
+    window: a criterion of ours (the paper gives none; it averages "starting at t = 100/gamma
+    until (at least) 200/gamma", Sec. IV A). Against the limits of the scene's
+    diagnostics.developed (developed_limits):
 
+    - the window: starts at >= start_min_gamma0 / gamma0 and lasts >= window_min_gamma0 / gamma0;
     - profile_residual: rms deviation of the window-averaged interstitial profile from its
       fitted line over the gamma0 fit range, per gamma0 (z_hi - z_lo). A Couette layer still
-      developing carries its first diffusive mode, a sine over the layer, which this sees.
-    - gamma0_drift: (gamma of the window's second half - of its first half) / gamma0.
-    - bed_height_drift: the bed height's least-squares trend over the window times its
-      length, in radii (compaction or erosion still under way).
-    - k_star_drift: (<k_p*> of the second half - of the first half) / its window mean.
+      developing carries its first diffusive mode, a sine over the layer, which this sees;
+    - trends, each the least-squares trend's change over the window with its standard error
+      (solver/contract/stationarity.py), failing only when beyond its limit and beyond `sigmas`
+      standard errors: gamma0_trend (of the fitted shear-rate series, per gamma0),
+      bed_height_trend (radii), k_star_trend (per the window mean of <k_p*>), flux_trend (per the
+      window mean of phi'/(gamma0 a^2), or per flux_floor where that is larger);
+    - n_eff of <k_p*> and of the flux at least n_eff_min.
 
-    gamma_t and k are the run's shear_rate_series over fit_z and its k_star series, as the run's
-    summary has them already. Returns the four values, `developed` (all within their limits; NaN counts as outside) and
-    `because` (the measures outside, with value and limit; empty when developed)."""
+    gamma_t and k are the run's shear_rate_series over fit_z and its k_star series. Returns every
+    value (the trends with `_stderr`; per series of SERIES its window `_mean`, `_stderr`, `_tau`
+    in time steps and `_n_eff`), `developed` (all within their limits; NaN counts as outside) and
+    `because` (what is outside, with value and limit; empty when developed)."""
     win = averaging_window(ds).values
-    lim = scene_of(ds)["diagnostics"]["developed"]
+    lim = developed_limits(ds)
     a = float(ds.attrs["a"])
     z_lo, z_hi = fit_z
     z = ds.z.values
     sel = (z >= z_lo) & (z <= z_hi)
+    t_all = ds.time.values.astype(float)
+    t = t_all[win]
+    dt = float(t[1] - t[0]) if t.size > 1 else math.nan
+    out = {"profile_residual": math.nan, "window_start_gamma0": t[0] * gamma0 if t.size else math.nan,
+           "window_length_gamma0": (t[-1] - t[0]) * gamma0 if t.size else math.nan}
     ux = ds.ux_interstitial.values[win].mean(axis=0)[sel]
-    out = {name: float("nan") for name in lim}
     if gamma0 > 0 and sel.sum() >= 3 and np.all(np.isfinite(ux)):
         line = np.polyval(np.polyfit(z[sel], ux, 1), z[sel])
         out["profile_residual"] = float(np.sqrt(np.mean((ux - line) ** 2)) / (gamma0 * (z_hi - z_lo)))
-        g1, g2 = _halves(np.asarray(gamma_t)[win])
-        out["gamma0_drift"] = (g2 - g1) / gamma0
-    t = ds.time.values[win].astype(float)
-    if len(t) >= 2:
-        h = ds.bed_height.values[win] / a
-        out["bed_height_drift"] = float(np.polyfit(t, h, 1)[0] * (t[-1] - t[0]))
-        kw = np.asarray(k)[win]
-        k1, k2 = _halves(kw)
-        mean = float(np.nanmean(kw))
-        out["k_star_drift"] = (k2 - k1) / mean if mean > 0 else float("nan")
-    failed = [f"{n} = {out[n]:.3g} (limit {lim[n]:g})" for n in lim if not abs(out[n]) <= lim[n]]
+    flux = flux_series(ds, gamma0) if gamma0 > 0 and "solids_flux" in ds else np.full(t_all.size, math.nan)
+    series = {"k_star": np.asarray(k, dtype=float)[win], "flux": flux[win],
+              "gamma0": np.asarray(gamma_t, dtype=float)[win], "bed_height": ds.bed_height.values[win] / a}
+    for name, x in series.items():
+        m = st.mean_stats(x)
+        out.update({f"{name}_mean": m["mean"], f"{name}_stderr": m["stderr"], f"{name}_tau": m["tau"] * dt,
+                    f"{name}_n_eff": m["n_eff"]})
+    scales = {"gamma0": gamma0, "bed_height": None, "k_star": abs(out["k_star_mean"]),
+              "flux": max(abs(out["flux_mean"]), lim["flux_floor"])}
+    for name, scale in scales.items():
+        out[f"{name}_trend"], out[f"{name}_trend_stderr"] = st.drift(t, series[name], scale)
+    failed = []
+    for key, what in (("window_start_gamma0", "start_min_gamma0"), ("window_length_gamma0", "window_min_gamma0")):
+        if not out[key] >= lim[what]:
+            failed.append(f"{key} = {out[key]:.3g} (at least {lim[what]:g})")
+    if not out["profile_residual"] <= lim["profile_residual"]:
+        failed.append(f"profile_residual = {out['profile_residual']:.3g} (limit {lim['profile_residual']:g})")
+    for name in scales:
+        v, e = out[f"{name}_trend"], out[f"{name}_trend_stderr"]
+        if st.drifting(v, e, lim[f"{name}_trend"], lim["sigmas"]):
+            failed.append(f"{name}_trend = {v:.3g} +- {e:.2g} (limit {lim[name + '_trend']:g}, {lim['sigmas']:g} sigma)")
+    for name in ("k_star", "flux"):
+        n = out[f"{name}_n_eff"]
+        if not n >= lim["n_eff_min"]:
+            failed.append(f"{name}_n_eff = {n:.3g} (at least {lim['n_eff_min']:g})")
     return {**out, "developed": not failed, "because": "; ".join(failed)}
+
+
+def stationarity(ds: xr.Dataset) -> dict:
+    """The development criterion's values and verdict for a completed bed run: what the run
+    stored (group `stationarity`, attributes developed / not_developed_because), or, for a
+    dataset made before that group existed, development() evaluated on what it stored (gamma0,
+    gamma0_t, k_star, the fit range): the same function on the same series, nothing refitted."""
+    if "window_start_gamma0" in ds:
+        out = {name: float(ds[name]) for name in ("profile_residual", *STATIONARITY)}
+        return {**out, "developed": bool(ds.attrs.get("developed", 0)),
+                "because": ds.attrs.get("not_developed_because", "")}
+    g0 = float(ds.gamma0)
+    d = development(ds, g0, tuple(ds.attrs["shear_fit_z"]), ds.gamma0_t.values, ds.k_star.values)
+    return {k: d[k] for k in ("profile_residual", *STATIONARITY, "developed", "because")}

@@ -110,7 +110,7 @@ def bed_results(ds: xr.Dataset) -> None:
     ds["gamma0_t"] = variable("gamma0_t", measures.shear_rate_series(ds, z_lo, z_hi))
     ds["k_star"] = variable("k_star", measures.k_star(ds, s["gamma0"]))
     d = measures.development(ds, s["gamma0"], (z_lo, z_hi), ds.gamma0_t.values, ds.k_star.values)
-    for name in ("profile_residual", "gamma0_drift", "bed_height_drift", "k_star_drift"):
+    for name in ("profile_residual", *measures.STATIONARITY):
         ds[name] = variable(name, d[name])
     ds.attrs.update({"average_from": int(measures.scene_of(ds)["diagnostics"]["average_from"]),
                      "shear_fit_z": [z_lo, z_hi], "developed": int(d["developed"]),

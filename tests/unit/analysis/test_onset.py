@@ -38,14 +38,3 @@ def test_sweeps_that_never_or_always_move():
     assert always["low"] is None and always["high"] == 0.05
 
 
-def test_block_error_of_white_noise_and_of_a_trend():
-    """White noise of unit variance over 10^4 samples: the standard error of the mean is 0.01,
-    and five block means estimate it within their own sampling spread (a chi distribution with
-    4 degrees of freedom: between 0.23 and 1.93 times it at the 0.5% tails). A series that is a clean ramp has
-    block means far apart: its error is the ramp's, not zero."""
-    rng = np.random.default_rng(1)
-    m, e = onset.mean_and_error(rng.standard_normal(10_000), 5)
-    assert abs(m) < 0.04 and 0.0023 < e < 0.0193
-    m, e = onset.mean_and_error(np.linspace(0, 1, 100), 5)
-    assert m == pytest.approx(0.5) and e > 0.1
-    assert math.isnan(onset.mean_and_error(np.ones(3), 5)[1])
