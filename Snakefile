@@ -106,7 +106,7 @@ def checkpoint_options(interval, ms):
     return f"--set checkpoint.interval={n} --time-budget {0.7 * 60 * config['job_minutes']:.0f}"
 
 
-localrules: figures, all, validation, analyse, figure, numbers, trade, book, book_methods
+localrules: figures, all, validation, analyse, figure, numbers, steady, trade, book, book_methods
 CASES = load_cases()
 if config.get("cases"):
     # a subset: the figures whose cases it holds, and their numbers; a name that is no case is
@@ -342,6 +342,25 @@ rule numbers:
         f"{R}/{PROFILE}/logs/numbers.log",
     shell:
         "python -m analysis numbers {input.per_case} -o {output.numbers} --costs {output.costs} > {log} 2>&1"
+
+
+rule steady:
+    # the compact results of a rung's runs (analysis/steady.py): numbers, runs with their
+    # stationarity, time series, profiles and case B's bed in motion; book/measured/steady/ holds
+    # those of the stationary rung:  snakemake -c 2 steady --config profile=steady cases=[B,B2]
+    input:
+        datasets=expand(R + "/{profile}/cases/{case}.nc", profile=PROFILE, case=NUMBER_CASES),
+        src=ANALYSIS_SRC + ["analysis/steady.py", "analysis/figures/motion.py"],
+    output:
+        runs=f"{R}/{PROFILE}/steady/runs.csv",
+        numbers=f"{R}/{PROFILE}/steady/numbers.csv",
+    params:
+        args=" ".join(f"{c}={R}/{PROFILE}/cases/{c}.nc" for c in NUMBER_CASES),
+        out=f"{R}/{PROFILE}/steady",
+    log:
+        f"{R}/{PROFILE}/logs/steady.log",
+    shell:
+        "python -m analysis steady {params.args} -o {params.out} --animation > {log} 2>&1"
 
 
 rule trade_case:

@@ -1,5 +1,6 @@
 """python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]
-| trade VARIANT=DATASET... -o trade.csv --figure trade.png --series kstar.csv"""
+| trade VARIANT=DATASET... -o trade.csv --figure trade.png --series kstar.csv
+| steady CASE=DATASET... -o DIR [--machine TEXT] [--animation]"""
 import argparse
 import sys
 
@@ -26,9 +27,16 @@ def main(argv=None) -> int:
     t.add_argument("-o", "--output", required=True)
     t.add_argument("--figure", help="also draw the error against the cost (PNG)")
     t.add_argument("--series", help="also write <k_p*>(t) of every run (CSV)")
+    st = sub.add_parser("steady", help="the compact results of a stationary rung (analysis/steady.py)")
+    st.add_argument("inputs", nargs="+", metavar="CASE=DATASET")
+    st.add_argument("-o", "--output", required=True, help="folder (book/measured/steady/ holds the stored one)")
+    st.add_argument("--machine", help="the machine, for datasets that do not record it")
+    st.add_argument("--animation", action="store_true", help="also draw case B's bed in motion (motion_B.gif)")
     args = p.parse_args(argv)
     if args.command == "trade":
         return _trade(args)
+    if args.command == "steady":
+        return _steady(args)
     if args.command == "case":
         with xr.open_dataset(args.dataset) as ds:
             ds = require(ds.load(), what=args.dataset)
@@ -55,6 +63,25 @@ def _trade(args) -> int:
         write_table(k_star_series(data), args.series)
     if args.figure:
         trade_figure(rows, args.figure)
+    return 0
+
+
+def _steady(args) -> int:
+    from pathlib import Path
+
+    from .steady import write_steady
+
+    data = {}
+    for spec in args.inputs:
+        name, path = spec.split("=", 1)
+        with xr.open_dataset(path) as ds:
+            data[name] = require(ds.load(), what=path)
+    for path in write_steady(data, Path(args.output), args.machine):
+        print(f"wrote {path}")
+    if args.animation and (Path(args.output) / "motion_B.npz").exists():
+        from .figures.motion import animate
+
+        print(f"wrote {animate(Path(args.output) / 'motion_B.npz', Path(args.output) / 'motion_B.gif')}")
     return 0
 
 

@@ -85,6 +85,28 @@ def solids_flow_rate(ds: xr.Dataset, gamma0: float, win=None) -> float:
     return float(flux_series(ds, gamma0)[win.values].mean())
 
 
+TRANSPORT_DISTANCE = 2.0  # radii: ours, a sphere that moved this far left its pocket (creep moves less)
+
+
+def moving_fraction(ds: xr.Dataset, win=None, distance: float = TRANSPORT_DISTANCE) -> float:
+    """The fraction of the n_top highest spheres at the window's start whose streamwise
+    displacement over the window exceeds `distance` radii (ours: the paper has none). It
+    separates transport from creep: a compacting bed's flux can pass the onset threshold while
+    its top spheres shift by a fraction of a radius. Displacements are unwrapped across the
+    periodic x boundary (a sample interval moves a sphere far less than half the box)."""
+    win = window(ds) if win is None else win
+    idx = np.flatnonzero(win.values)
+    if idx.size < 2:
+        return float("nan")
+    a = float(ds.attrs["a"])
+    L = float(scene(ds)["domain"]["nx"])
+    x = ds.position.values[idx, :, 0]
+    dx = np.diff(x, axis=0)
+    dx -= L * np.round(dx / L)
+    top = measures.top_spheres(ds.position.values[idx[0], :, 2], n_top(ds))
+    return float((np.abs(dx.sum(axis=0)[top]) > distance * a).mean())
+
+
 def stokes_velocity(g: float, density_ratio: float, a: float, nu: float) -> float:
     """U_s = (2/9) (rho_p/rho - 1) g a^2 / nu (Sec. IV B)."""
     return 2.0 / 9.0 * (density_ratio - 1.0) * g * a * a / nu

@@ -55,6 +55,7 @@ def case_numbers(ds: xr.Dataset) -> dict:
         "total_k_star_mean": k["total_mean"], "total_k_star_rms": float(k["n_p"] * k["std"]),
         "bed_height": b["bed_height"], "z_rms": b["z_rms"],
         "solids_flow_rate": flux,
+        "moving_fraction_top": bedrun.moving_fraction(ds),
         "mean_ux_over_Us": bedrun.velocity_pdf(ux, Us, 0.02)[2],
         "mean_ux_over_Us_half_cutoff": bedrun.velocity_pdf(ux, Us, 0.01)[2],
         # ours: the two-sided reading of the cut, |u_x| >= U_co (the book sets it beside the paper's)
@@ -64,14 +65,26 @@ def case_numbers(ds: xr.Dataset) -> dict:
     }
 
 
-def _row(quantity, case, paper, ours, source, developed="", note="", check="relative"):
+def _row(quantity, case, paper, ours, source, developed="", note="", check="relative", stderr=None, needs=None):
     """One row of the table. check says how the regeneration tests judge it: `relative` (|ours -
     paper| / paper within the tolerance), `below` / `at_least` (the paper's statement is a bound:
-    ours below it, or at least it, within the tolerance as an absolute slack)."""
+    ours below it, or at least it, within the tolerance as an absolute slack). stderr: the
+    standard error of ours (of the window mean: solver/contract/stationarity.py), where known.
+    needs: the catalogue's cases the number is made from (default: the row's case), so that a
+    check can tell a number missing from a run that holds them from one whose runs were not made."""
     rel = (ours - paper) / paper if (paper not in (None, 0) and ours is not None and math.isfinite(ours)
                                      and check == "relative") else float("nan")
     return {"quantity": quantity, "case": case, "paper": paper, "ours": ours, "relative_difference": rel,
-            "source": source, "developed": developed, "note": note, "check": check}
+            "source": source, "developed": developed, "note": note, "check": check,
+            "ours_stderr": float("nan") if stderr is None else stderr, "needs": " ".join(needs or [case])}
+
+
+def _scaled(value, stderr, of):
+    """The standard error of `value`, a quantity proportional to `of` whose standard error is
+    `stderr` (Re and theta are gamma0 times constants); None where any is unknown."""
+    if value is None or stderr is None or not of:
+        return None
+    return abs(value) * stderr / abs(of)
 
 
 def _developed(per_case: dict, names) -> str:
@@ -153,18 +166,22 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER, cases_path: Path = C
     for c, v in P["cases"].items():
         for q in ("Re", "theta"):
             if q in v:
-                rows.append(_row(q, c, v[q], get(c, q), "Sec. IV A-B text (cases)", dev(c)))
+                rows.append(_row(q, c, v[q], get(c, q), "Sec. IV A-B text (cases)", dev(c),
+                                 stderr=_scaled(get(c, q), get(c, "gamma0_stderr"), get(c, "gamma0"))))
     for c, v in P["figure6_kinetic_energy"].items():
         if isinstance(v, dict):
-            rows.append(_row("k_star_mean", c, v["mean"], get(c, "k_star_mean"), "Fig. 6 caption", dev(c)))
+            rows.append(_row("k_star_mean", c, v["mean"], get(c, "k_star_mean"), "Fig. 6 caption", dev(c),
+                             stderr=get(c, "k_star_stderr")))
             rows.append(_row("k_star_std", c, v["std"], get(c, "k_star_std"), "Fig. 6 caption", dev(c)))
     for c, v in P["figure7_total_kinetic_energy"].items():
-        rows.append(_row("total_k_star_mean", c, v["mean"], get(c, "total_k_star_mean"), "Fig. 7 caption", dev(c)))
+        rows.append(_row("total_k_star_mean", c, v["mean"], get(c, "total_k_star_mean"), "Fig. 7 caption", dev(c),
+                         stderr=_scaled(get(c, "total_k_star_mean"), get(c, "k_star_stderr"), get(c, "k_star_mean"))))
         rows.append(_row("total_k_star_rms", c, v["rms"], get(c, "total_k_star_rms"), "Fig. 7 caption", dev(c)))
     for c, v in P["figure8_solids_flow_rate_per_width_gamma0_a2"].items():
         err = get(c, "solids_flow_rate_stderr")
         rows.append(_row("solids_flow_rate", c, v, get(c, "solids_flow_rate"), "Sec. IV B text (Fig. 8)", dev(c),
-                         f"standard error {err:.2g} (ours)" if err is not None and math.isfinite(err) else ""))
+                         f"standard error {err:.2g} (ours)" if err is not None and math.isfinite(err) else "",
+                         stderr=err))
     for c, v in P["bed_roughness_zrms_over_a"].items():
         rows.append(_row("z_rms", c, v, get(c, "z_rms"), "Sec. IV B text", dev(c)))
     f12 = P["figure12_velocity_pdf"]
@@ -180,9 +197,9 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER, cases_path: Path = C
     a, b = "S_Re0p37_rr4_th0p8", "S_Re0p04_rr4_th0p8"
     ratio = get(a, "solids_flow_rate") / get(b, "solids_flow_rate") if get(a, "solids_flow_rate") and get(b, "solids_flow_rate") else None
     rows.append(_row("flux_ratio_theta_0p8_Re_0p37_over_Re_0p04", "sweep", sw["flux_ratio_theta_0p8_Re_0p37_over_Re_0p04"],
-                     ratio, "Sec. IV C text (Fig. 14)", dev(a, b)))
+                     ratio, "Sec. IV C text (Fig. 14)", dev(a, b), needs=[a, b]))
     rows += onset_rows(per_case, sw["critical_interval"], cases_path)
-    rows += exceedance_rows(per_case, P["forces"])
+    rows += exceedance_rows(per_case, P["forces"], cases_path)
     return rows
 
 
@@ -194,6 +211,7 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
     cfg = settings.load()["onset"]
     found = onset_intervals(per_case, cases_path)
     keys = sorted(set(found) | {(0.12, 4.0)})
+    all_cases = list(yaml.safe_load(Path(cases_path).read_text())["cases"])
     rows = []
     for key in keys:
         r = found.get(key, {})
@@ -210,12 +228,19 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
                     f"{'' if r['resolved'] else ' (above the threshold: unresolved)'}; {sure}; {r['n']} runs")
         src = "abstract, Sec. IV C (Fig. 14)" if key[0] in (0.04, 0.12, 0.37) else "Sec. IV C (Fig. 15: no clear trend with Re)"
         d = _developed(per_case, r.get("cases", []))
-        rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note))
-        rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note))
+        needs = sorted(set(r.get("cases", [])) | set(r.get("missing", []))) or _sweep_of(key, all_cases)
+        rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note, needs=needs))
+        rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note, needs=needs))
     return rows
 
 
-def exceedance_rows(per_case: dict, forces: dict) -> list[dict]:
+def _sweep_of(key, all_cases) -> list[str]:
+    """The catalogue's Fig. 14 sweep at (Re, density ratio) = key, by its naming S_Re<Re>_rr<rho>_."""
+    prefix = f"S_Re{key[0]:g}_rr{key[1]:g}_".replace(".", "p")
+    return [n for n in all_cases if n.startswith(prefix)]
+
+
+def exceedance_rows(per_case: dict, forces: dict, cases_path: Path = CASES) -> list[dict]:
     """P(F_z* > 1) against the paper's statements: "the chance of F_hz* > 1 is practically zero
     for theta <= 0.1 and gets significant for theta >= 0.15. The horizontal force probability
     gets non-zero for theta >= 0.1" (Sec. IV D, Fig. 18). Read on the Re 0.12, density ratio 4
@@ -233,13 +258,14 @@ def exceedance_rows(per_case: dict, forces: dict) -> list[dict]:
              ("P_Fz_gt_1_min_theta_ge_0p15", lambda t: t >= 0.15 - 1e-9, "P_Fz_gt_1", min, "at or above", forces["P_Fz_star_gt_1"]),
              ("P_Fx_gt_1_min_theta_ge_0p1", lambda t: t >= 0.1 - 1e-9, "P_Fx_gt_1", min, "at or above", forces["P_Fx_star_gt_1"])]
     rows = []
+    sweep = _sweep_of((0.12, 4.0), list(yaml.safe_load(Path(cases_path).read_text())["cases"]))
     for q, cond, key, agg, side, statement in specs:
         v = pick(cond, key, agg)
         keeps = "" if v is None else ("keeps to it" if (v < eps if side == "below" else v >= eps) else "does NOT keep to it")
         rows.append(_row(q, "sweep Re 0.12, density ratio 4", eps, v, "Sec. IV D text (Fig. 18)",
                          _developed(per_case, [n for n in names if cond(th(n))]),
                          f"paper: \"{statement}\"; read as {side} {eps:g} (ours); ours {keeps}".strip(),
-                         check="below" if side == "below" else "at_least"))
+                         check="below" if side == "below" else "at_least", needs=sweep))
     return rows
 
 

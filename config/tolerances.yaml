@@ -6,8 +6,14 @@
 # (tests/regeneration/test_judge.py). Measured at quick: the regenerated quick run of
 # 2026-12-15 (41 of its 52 runs; numbers.csv and the closing note of that stop). The paper's own
 # spread between bed realizations: 15% in <k_p*> (B vs B2, Fig. 6), 20% in z_rms (0.47-0.57).
+# steady (the stationary rung, book/measured/steady/): {spread, sigmas} = the paper's spread
+# between realizations plus that many standard errors of our window mean (judge.py); a row is
+# judged when the folder holds every run it needs (numbers.csv `needs`). `disagrees` lists, per
+# profile and case, a stationary number measured outside its tolerance: its check is a strict
+# expected failure whose reason is the measurement, so that a fix shows as an unexpected pass.
 Re:
   paper: 0.10
+  steady: {spread: 0.10, sigmas: 2}   # the paper's B, B+, B- differ by 10%; plus 2 of our standard errors
   quick: 0.10
   smoke: 0.30
   reason: >
@@ -17,11 +23,13 @@ Re:
     wall with the layer
 theta:
   paper: 0.10
+  steady: {spread: 0.10, sigmas: 2}
   quick: 0.10
   smoke: 0.30
   reason: as Re (theta is proportional to the measured gamma0); measured at quick within 1.4% (A, B, C, B+) and 7.6% (B-)
 k_star_mean:
   paper: 0.35
+  steady: {spread: 0.15, sigmas: 2}   # B against B2 in the paper (Fig. 6): 15%; plus 2 of our standard errors
   quick: null
   smoke: null
   reason: 15% between bed realizations (Fig. 6), twice for two runs
@@ -30,24 +38,28 @@ k_star_mean:
     Re 0.12 run, limit 0.25): measured 30% (B) and 11% (B2) of the paper's
 k_star_std:
   paper: 0.35
+  steady: {spread: 0.15, sigmas: 0}   # the paper's realizations differ by 1% in RMS; ours has no standard error, so the mean's spread
   quick: null
   smoke: null
   reason: as k_star_mean
   unsupported: as k_star_mean (measured 22% and 1% of the paper's)
 total_k_star_mean:
   paper: 0.35
+  steady: {spread: 0.15, sigmas: 2}
   quick: null
   smoke: null
   reason: as k_star_mean
   unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
 total_k_star_rms:
   paper: 0.35
+  steady: {spread: 0.15, sigmas: 0}
   quick: null
   smoke: null
   reason: as k_star_mean
   unsupported: as k_star_mean (measured 8-22% of the paper's)
 solids_flow_rate:
   paper: 0.30
+  steady: {spread: 0.20, sigmas: 2}   # the paper's B+, B, B- fluxes 0.0348, 0.0326, 0.0395: 20% apart; plus 2 standard errors
   quick: 0.6
   smoke: null
   reason: >
@@ -57,6 +69,7 @@ solids_flow_rate:
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 z_rms:
   paper: 0.20
+  steady: {spread: 0.20, sigmas: 0}   # the paper's beds 0.47-0.57
   quick: 0.20
   smoke: 0.40
   reason: >
@@ -64,6 +77,7 @@ z_rms:
     measured at quick: -1% (B), +3.5% (B+), -14% (B-)
 mean_ux_over_Us:
   paper: 0.30
+  steady: {spread: 0.30, sigmas: 0}
   quick: null
   smoke: null
   reason: the mean of a wide PDF over few moving spheres; the paper itself quotes 0.31 against the experiment's 0.32
@@ -72,12 +86,14 @@ mean_ux_over_Us:
     (measured 0.051 U_s against the paper's 0.31, k_star_drift 1.1)
 halving_cutoff_lowers_mean_by:
   paper: 0.5
+  steady: {spread: 0.5, sigmas: 0}
   quick: null
   smoke: null
   reason: a difference of two means of the same PDF
   unsupported: as mean_ux_over_Us (halving the cut-off lowers the quick mean by 42%, the paper's 20%)
 flux_ratio_theta_0p8_Re_0p37_over_Re_0p04:
   paper: 0.5
+  steady: {spread: 0.5, sigmas: 0}
   quick: null
   smoke: null
   reason: a ratio of two fluxes, each as variable as solids_flow_rate
@@ -86,6 +102,7 @@ flux_ratio_theta_0p8_Re_0p37_over_Re_0p04:
     stationary bed: measured ratio 1.35 against the paper's 5
 critical_theta_low:
   paper: 0.01
+  steady: 0.01
   quick: null
   smoke: null
   reason: at paper fidelity the transition must fall in the same interval of the sweep's theta values
@@ -94,18 +111,21 @@ critical_theta_low:
     not settled (0.009 at theta 0.05, 0.015 at 0.10, Re 0.12) is 3-5 times the mobility threshold
 critical_theta_high:
   paper: 0.01
+  steady: 0.01
   quick: null
   smoke: null
   reason: as critical_theta_low
   unsupported: as critical_theta_low
 P_Fz_gt_1_max_theta_le_0p1:
   paper: 0.0
+  steady: 0.0
   quick: 0.0
   smoke: null
   reason: the paper's statement as a bound (config/analysis.yaml, exceedance.practically_zero), no slack; measured at quick 0
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 P_Fz_gt_1_min_theta_ge_0p15:
   paper: 0.0
+  steady: 0.0
   quick: null
   smoke: null
   reason: as P_Fz_gt_1_max_theta_le_0p1
@@ -114,6 +134,7 @@ P_Fz_gt_1_min_theta_ge_0p15:
     the top-layer force PDFs of beds that have not settled)
 P_Fx_gt_1_min_theta_ge_0p1:
   paper: 0.0
+  steady: 0.0
   quick: 0.0
   smoke: null
   reason: as P_Fz_gt_1_max_theta_le_0p1; measured at quick 0.011 at theta 0.10, 0.05-0.65 above

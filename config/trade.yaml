@@ -17,6 +17,9 @@ variants:
   quick_float32:                # single-precision populations (calibrated at float32 too)
     profile: quick
     set: [fluid.dtype=float32]
+  quick_lub12:                  # the lubrication cutoff at the paper's 1.2 spacings (0.4a) instead of 0.2a (0.6 spacings)
+    profile: quick
+    set: [particles.lubrication.delta=0.4]
   quick_a4: {profile: quick_a4}  # quick's run lengths at a = 4
   paper_quick_lengths:          # the paper's numerics (a = 6, its forcing) for quick's run lengths
     profile: paper

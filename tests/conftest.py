@@ -41,7 +41,10 @@ def run_shipped(name, *overrides):
 
 def pytest_addoption(parser):
     parser.addoption("--results", default=None,
-                     help="results/<profile> of a finished workflow run: check its numbers against the paper's")
+                     help="results/<profile> of a finished workflow run, or a stored folder such as "
+                          "book/measured/steady: check its numbers against the paper's (default: book/measured/steady)")
+    parser.addoption("--profile", default=None,
+                     help="the profile whose tolerances judge --results (config/tolerances.yaml); required with --results")
 
 
 def pytest_ignore_collect(collection_path, config):

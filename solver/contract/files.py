@@ -32,7 +32,22 @@ def git_revision() -> str:
 
 
 def provenance() -> dict:
-    return {"solver_version": __version__, "git_revision": git_revision()}
+    return {"solver_version": __version__, "git_revision": git_revision(), "machine": machine()}
+
+
+def machine() -> str:
+    """The machine a run was made on, in words: processor model, cores, host OS."""
+    import platform
+
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} cores, {platform.system()}"
 
 
 def _umask() -> int:

@@ -56,6 +56,10 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
     abort = scene["limits"]["mach_abort"]
     snap = scene["diagnostics"]["snapshot_interval"]
     cp_every = scene["checkpoint"]["interval"] if checkpoint_path else 0
+    if cp_every:
+        # the code that runs is the code loaded now: its hash is taken before the first step, not at
+        # the first checkpoint, so that sources edited during a run do not stamp its checkpoints
+        ckpt.source_hash()
     gamma = scene["run"]["shear_rate_nominal"]
     rec = Recorder(step, scene)
     wall_before = 0.0

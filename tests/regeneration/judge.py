@@ -5,7 +5,9 @@ A row of numbers.csv (analysis/numbers.py) carries `check`:
 - relative: |ours - paper| / |paper| <= tolerance (config/tolerances.yaml, per quantity and profile);
 - below / at_least: the paper states a bound; ours <= paper + tolerance / ours >= paper - tolerance.
 A tolerance of null says the profile cannot support the number (its `unsupported` says why): the
-row is not judged there, and a test says so instead of passing it."""
+row is not judged there. A tolerance {spread: S, sigmas: K} (the stationary rung) is the paper's
+own spread between realizations S plus K standard errors of our window mean (the row's
+ours_stderr, relative to the paper's value): both measured, neither from the result judged."""
 from __future__ import annotations
 
 import math
@@ -40,6 +42,11 @@ def judge(row: dict, profile: str, tolerances: dict = TOL) -> tuple[bool, str]:
         raise Unsupported(f"{q} at {profile}: {t.get('unsupported', 'not supported at this profile')}")
     ours, paper = value(row["ours"]), value(row["paper"])
     check = row.get("check") or "relative"
+    if isinstance(tol, dict):
+        se = value(row.get("ours_stderr"))
+        noise = tol["sigmas"] * se / abs(paper) if math.isfinite(se) and paper else 0.0
+        # at most 0.9: a zero or doubled number must still fail, however noisy the run
+        tol = min(tol["spread"] + noise, 0.9)
     if not math.isfinite(ours):
         return False, f"{q} of {row['case']}: no number of ours"
     if check == "below":

@@ -8,7 +8,7 @@ from analysis.numbers import numbers_table
 from tests.regeneration.judge import TOL, Unsupported, judge
 
 ROWS = numbers_table({})
-PROFILES = ("paper", "quick", "smoke")
+PROFILES = ("paper", "quick", "smoke", "steady")
 
 
 def _cases():
@@ -54,3 +54,14 @@ def test_end_to_end_a_zero_kinetic_energy_fails():
     for prof in PROFILES:
         if TOL["k_star_mean"][prof] is not None:
             assert not judge(row, prof)[0]
+
+
+def test_a_noisy_run_widens_a_stationary_tolerance_but_never_past_a_doubled_number():
+    """At steady the tolerance is the paper's realization spread plus 2 of our standard errors
+    (relative to the paper's value), capped at 0.9: k* of B 30% off passes with a 10% standard
+    error (0.15 + 0.2 = 0.35), fails with none, and a doubled k* fails however noisy the run."""
+    row = next(r for r in ROWS if (r["quantity"], r["case"]) == ("k_star_mean", "B"))
+    paper = float(row["paper"])
+    assert judge({**row, "ours": 1.3 * paper, "ours_stderr": 0.1 * paper}, "steady")[0]
+    assert not judge({**row, "ours": 1.3 * paper, "ours_stderr": float("nan")}, "steady")[0]
+    assert not judge({**row, "ours": 2.0 * paper, "ours_stderr": 10 * paper}, "steady")[0]

@@ -1,30 +1,89 @@
 """Regeneration checks: the numbers of a finished workflow run beside the paper's, each judged
-by tests/regeneration/judge.py with the tolerance config/tolerances.yaml gives for the run's
-profile (with its reason; null where the profile cannot support the number).
+by tests/regeneration/judge.py with the tolerance config/tolerances.yaml gives for the profile
+named on the command line (with its reason).
 
-    python -m pytest tests/regeneration --results results/quick
+    python -m pytest tests/regeneration --results results/quick --profile quick
+    python -m pytest tests/regeneration --results book/measured/steady --profile steady
 
-Without --results the row tests are skipped (the default run has no finished workflow); the
-mutation tests in test_judge.py always run."""
+Without --results they judge the stored stationary rung, book/measured/steady/ at the profile
+steady (the default suite runs them there). A row is judged when the profile supports it (its
+tolerance is not null) and the folder holds every run it needs (numbers.csv `needs`, against
+runs.csv or the per-case analysis of a workflow run): then a missing number fails, and a number
+config/tolerances.yaml lists under `disagrees` for the profile and case is a strict expected
+failure whose reason is what was measured. Rows whose runs the folder does not hold are not
+collected; test_rows_left_out names them. The mutation tests in test_judge.py always run."""
 import csv
 import math
 from pathlib import Path
 
 import pytest
+import yaml
 
-from tests.regeneration.judge import TOL, Unsupported, judge, value
+from tests.conftest import ROOT
+from tests.regeneration.judge import TOL, judge, value
+
+STORED = (ROOT / "book" / "measured" / "steady", "steady")
 
 
-def _rows(results: Path):
-    with open(results / "numbers.csv") as fh:
+def _read(path: Path) -> list[dict]:
+    with open(path) as fh:
         return list(csv.DictReader(fh))
 
 
+def folder_and_profile(config) -> tuple[Path, str]:
+    res, prof = config.getoption("--results"), config.getoption("--profile")
+    if res is None:
+        return STORED if prof is None else (STORED[0], prof)
+    if prof is None:
+        raise pytest.UsageError("--results needs --profile: the profile whose tolerances judge it (config/tolerances.yaml)")
+    return Path(res), prof
+
+
+def runs_in(folder: Path) -> set[str]:
+    """The catalogue's cases the folder holds: runs.csv's (a stationary folder), else the per-case
+    analysis files of a workflow run (results/<profile>/analysis/*.json), with every case that is
+    `same_as` one of them."""
+    if (folder / "runs.csv").exists():
+        runs = {r["case"] for r in _read(folder / "runs.csv")}
+    else:
+        runs = {p.stem for p in (folder / "analysis").glob("*.json")}
+    cases = yaml.safe_load((ROOT / "config" / "cases.yaml").read_text())["cases"]
+    return runs | {n for n, c in cases.items() if (c or {}).get("same_as") in runs}
+
+
+def select(rows: list[dict], profile: str, runs: set[str]) -> tuple[list[dict], list[dict]]:
+    """(rows judged, rows left out): judged when supported at the profile and all its runs held."""
+    judged, left = [], []
+    for r in rows:
+        supported = TOL.get(r["quantity"], {}).get(profile) is not None
+        (judged if supported and set((r.get("needs") or r["case"]).split()) <= runs else left).append(r)
+    return judged, left
+
+
 def pytest_generate_tests(metafunc):
-    if "row" in metafunc.fixturenames:
-        res = metafunc.config.getoption("--results")
-        rows = _rows(Path(res)) if res and (Path(res) / "numbers.csv").exists() else []
-        metafunc.parametrize("row", rows, ids=[f"{r['quantity']}-{r['case']}" for r in rows])
+    if "row" not in metafunc.fixturenames:
+        return
+    folder, profile = folder_and_profile(metafunc.config)
+    rows = _read(folder / "numbers.csv") if (folder / "numbers.csv").exists() else []
+    judged, _ = select(rows, profile, runs_in(folder)) if rows else ([], [])
+    metafunc.parametrize("row", judged, ids=[f"{r['quantity']}-{r['case']}" for r in judged])
+
+
+def test_the_folder_has_numbers_and_the_profile_tolerances(request):
+    folder, profile = folder_and_profile(request.config)
+    assert (folder / "numbers.csv").exists(), f"{folder}: no numbers.csv (snakemake numbers / steady)"
+    assert any(profile in t for t in TOL.values()), f"no tolerances for profile {profile!r} in config/tolerances.yaml"
+
+
+def test_rows_left_out(request):
+    """What the folder cannot be judged on, said: the rows whose runs it does not hold or that the
+    profile does not support (never counted as passes)."""
+    folder, profile = folder_and_profile(request.config)
+    if not (folder / "numbers.csv").exists():
+        pytest.fail(f"{folder}: no numbers.csv")
+    judged, left = select(_read(folder / "numbers.csv"), profile, runs_in(folder))
+    assert judged, f"{folder} at {profile}: no row can be judged"
+    print(f"{len(judged)} rows judged, {len(left)} left out: " + ", ".join(f"{r['quantity']}-{r['case']}" for r in left))
 
 
 def test_every_published_quantity_has_a_tolerance():
@@ -33,20 +92,23 @@ def test_every_published_quantity_has_a_tolerance():
     quantities = {r["quantity"] for r in numbers_table({})}
     assert quantities <= set(TOL), quantities - set(TOL)
     for q, t in TOL.items():
-        assert {"paper", "quick", "smoke", "reason"} <= set(t), q
-        for profile in ("paper", "quick", "smoke"):
-            assert t[profile] is None or t[profile] >= 0, (q, profile)
-            if t[profile] is None:
+        assert {"paper", "quick", "smoke", "steady", "reason"} <= set(t), q
+        for profile in ("paper", "quick", "smoke", "steady"):
+            tol = t[profile]
+            if isinstance(tol, dict):
+                assert set(tol) == {"spread", "sigmas"} and 0 <= tol["spread"] < 1 and tol["sigmas"] >= 0, (q, profile)
+            else:
+                assert tol is None or tol >= 0, (q, profile)
+            if tol is None:
                 assert t.get("unsupported"), f"{q}: a null tolerance needs its `unsupported` reason"
         assert t["paper"] is not None, f"{q}: the paper's own settings must support every number"
 
 
 def test_number_matches_the_paper(row, request):
-    profile = Path(request.config.getoption("--results")).name
-    if not math.isfinite(value(row["ours"])):
-        pytest.skip(f"{row['case']} not in this run")
-    try:
-        ok, what = judge(row, profile)
-    except Unsupported as e:
-        pytest.skip(str(e))
+    _, profile = folder_and_profile(request.config)
+    known = TOL[row["quantity"]].get("disagrees", {}).get(profile, {}).get(row["case"])
+    if known:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=f"measured: {known}"))
+    assert math.isfinite(value(row["ours"])), f"{row['quantity']} of {row['case']}: missing, though its runs are held"
+    ok, what = judge(row, profile)
     assert ok, what

@@ -98,6 +98,25 @@ def test_a_checkpoint_of_other_code_is_refused_unless_asked(tmp_path, monkeypatc
         assert np.array_equal(resumed[name].values, full[name].values)
 
 
+def test_the_code_hash_is_taken_before_the_first_step(tmp_path, monkeypatch):
+    """A run's checkpoints name the code it loaded: the sources' hash is taken before the first
+    step, so that a source edited while a long run goes on (a new file in solver/, as happened to
+    the first stationary run) does not stamp its later checkpoints with code it is not running."""
+    from solver.run import loop
+
+    ckpt.source_hash.cache_clear()
+    seen = []
+    step = loop.Stepper.__call__
+
+    def spy(self, *args, **kw):
+        seen.append(ckpt.source_hash.cache_info().currsize)
+        return step(self, *args, **kw)
+
+    monkeypatch.setattr(loop.Stepper, "__call__", spy)
+    _run_with_checkpoint(tmp_path)
+    assert seen and seen[0] == 1
+
+
 @pytest.mark.parametrize("override", [
     "particles.density_ratio=.nan", "particles.density_ratio=.inf", "particles.spheres.0.position=[.nan, 8, 12]",
     "walls.top.velocity=[.nan, 0]", "particles.gravity=[0, 0, .nan]", "fluid.nu=.inf", "body_force=[.nan, 0, 0]"])

@@ -1,0 +1,155 @@
+"""The compact results of the stationary rung (book/measured/steady/): what the figures and the
+results page need from runs too long to make in CI, without their lattice fields.
+
+From the case datasets of one profile (`python -m analysis steady DATASET... -o DIR`):
+- numbers.csv: the workflow's table of our numbers beside the paper's (analysis/numbers.py);
+- runs.csv: one row per run: case, profile, a, steps, the run and its averaging window in 1/gamma0
+  and a^2/nu, wall time, machine, git revision, whether it was developed and every value of the
+  criterion (solver/contract/measures.py::development), with the standard errors and n_eff;
+- series.csv: per run and sample, t gamma0, t nu/a^2, <k_p*>, phi'/(gamma0 a^2), bed height/a,
+  the sample's fitted shear rate per gamma0 (Figs. 5, 6, 8 read these);
+- profiles.csv: per run, the window-averaged z-profiles (Figs. 2, 4, 8: phi, u_x and u_solids per
+  gamma0 a, solids flux);
+- motion_<case>.npz: sphere centres and speeds over the window (frames evenly spaced), for the
+  results page's animation of the bed in motion (analysis/figures/motion.py).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from solver.contract import measures
+from solver.contract.files import write_arrays
+
+from . import bedrun
+from .numbers import case_numbers, numbers_table, write_table
+
+RUN_COLUMNS = ("case", "profile", "a", "steps", "run_gamma0_t", "average_from_gamma0_t", "run_viscous_t",
+               "average_from_viscous_t", "wall_time_s", "machine", "git_revision", "developed",
+               "not_developed_because", "profile_residual", *measures.STATIONARITY,
+               "k_star_mean", "solids_flow_rate", "solids_flow_rate_stderr", "moving_fraction_top")
+
+
+def run_row(ds: xr.Dataset, numbers: dict, machine: str | None = None) -> dict:
+    """One run's row of runs.csv; machine: the dataset's own record, else the given one."""
+    row = {k: numbers.get(k) for k in RUN_COLUMNS}
+    row["a"] = float(ds.attrs["a"])
+    row["git_revision"] = ds.attrs.get("git_revision", "")
+    row["machine"] = ds.attrs.get("machine") or machine or ""
+    return row
+
+
+def series_rows(name: str, ds: xr.Dataset) -> list[dict]:
+    """Every sample of a run: t gamma0 and t nu/a^2, <k_p*>, phi'/(gamma0 a^2), bed height / a and
+    the sample's shear rate gamma0_t / gamma0 (the run's own stored series; nothing refitted)."""
+    g0, a, nu = float(ds.gamma0), float(ds.attrs["a"]), float(ds.attrs["nu"])
+    t = ds.time.values.astype(float)
+    k = ds.k_star.values
+    q = measures.flux_series(ds, g0)
+    h = ds.bed_height.values / a
+    gt = ds.gamma0_t.values / g0
+    return [{"case": name, "t_gamma0": t[i] * g0, "t_viscous": t[i] * nu / a**2, "k_star": k[i], "flux": q[i],
+             "bed_height": h[i], "gamma_over_gamma0": gt[i]} for i in range(t.size)]
+
+
+def profile_rows(name: str, ds: xr.Dataset) -> list[dict]:
+    """The window-averaged z-profiles of a run (bedrun.mean_profiles), z and velocities in a and
+    gamma0 a."""
+    g0, a = float(ds.gamma0), float(ds.attrs["a"])
+    p = bedrun.mean_profiles(ds)
+    return [{"case": name, "z_over_a": p["z"][i] / a, "phi": p["phi"][i],
+             "ux_over_g0a": p["ux_interstitial"][i] / (a * g0), "u_solids_over_g0a": p["u_solids"][i] / (a * g0),
+             "solids_flux_over_g0a": p["solids_flux"][i] / (a * g0)} for i in range(p["z"].size)]
+
+
+def motion_frames(ds: xr.Dataset, frames: int = 120) -> dict:
+    """Sphere centres (in a) and speeds |u_p| / (gamma0 a) at `frames` samples evenly spread
+    over the averaging window, with the box (L, W in a) and the frames' t gamma0."""
+    g0, a = float(ds.gamma0), float(ds.attrs["a"])
+    idx = np.flatnonzero(bedrun.window(ds).values)
+    pick = idx[np.unique(np.linspace(0, idx.size - 1, min(frames, idx.size)).round().astype(int))]
+    dom = bedrun.scene(ds)["domain"]
+    return {"t_gamma0": ds.time.values[pick].astype(float) * g0,
+            "position": (ds.position.values[pick] / a).astype(np.float32),
+            "speed": (np.linalg.norm(ds.velocity.values[pick], axis=2) / (a * g0)).astype(np.float32),
+            "fixed": ds.fixed.values.astype(bool), "box": np.array([dom["nx"] / a, dom["ny"] / a, dom["nz"] / a])}
+
+
+def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None = None,
+                 motion_cases=("B",)) -> list[Path]:
+    """Every file of the module docstring for {case: dataset} into out; returns their paths."""
+    out = Path(out)
+    per_case = {name: case_numbers(ds) for name, ds in datasets.items()}
+    written = [write_table(numbers_table(per_case), out / "numbers.csv"),
+               write_table([run_row(ds, per_case[n], machine) for n, ds in datasets.items()], out / "runs.csv"),
+               write_table([r for n, ds in datasets.items() for r in series_rows(n, ds)], out / "series.csv"),
+               write_table([r for n, ds in datasets.items() for r in profile_rows(n, ds)], out / "profiles.csv")]
+    for name in motion_cases:
+        if name in datasets:
+            frames = motion_frames(datasets[name])
+            written.append(write_arrays(frames, out / f"motion_{name}.npz"))
+    return [Path(p) for p in written]
+
+
+def read_runs(folder: Path) -> list[dict]:
+    """runs.csv of a steady folder, numbers as floats and `developed` as a bool."""
+    import csv
+
+    with open(Path(folder) / "runs.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    for r in rows:
+        for k, v in r.items():
+            if k == "developed":
+                r[k] = v == "True"
+            elif k not in ("case", "profile", "machine", "git_revision", "not_developed_because"):
+                try:
+                    r[k] = float(v)
+                except ValueError:
+                    r[k] = math.nan
+    return rows
+
+
+def read_csv(path) -> list[dict]:
+    """Rows of a steady folder's CSV, numbers as floats (text columns kept)."""
+    import csv
+
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    def conv(v):
+        try:
+            return float(v)
+        except ValueError:
+            return v
+    return [{k: conv(v) for k, v in r.items()} for r in rows]
+
+
+def series_figure(series: list[dict], runs: list[dict], path) -> None:
+    """<k_p*>, the solids flux phi'/(gamma0 a^2) and the bed height against t gamma0 for every
+    run of the folder (one colour per case), each run's averaging window shaded, the paper's
+    case B values (Figs. 6, 8) dashed."""
+    from solver.contract.files import atomic_write
+
+    from . import style
+    from .trade import paper_values
+
+    plt = style.apply()
+    fig, axes = plt.subplots(3, 1, figsize=(5.6, 5.4), sharex=True)
+    ref = paper_values("B")
+    for k, run in enumerate(runs):
+        pts = [r for r in series if r["case"] == run["case"]]
+        t = np.array([r["t_gamma0"] for r in pts])
+        for ax, key in zip(axes, ("k_star", "flux", "bed_height")):
+            ax.plot(t, [r[key] for r in pts], color=f"C{k}", lw=0.6, label=f"{run['case']} (a = {run['a']:g})")
+            ax.axvspan(run["window_start_gamma0"], run["window_start_gamma0"] + run["window_length_gamma0"],
+                       color=f"C{k}", alpha=0.08)
+    axes[0].axhline(ref["k_star_mean"], color="k", ls="--", lw=0.8, label="paper, B (Fig. 6)")
+    axes[1].axhline(ref["solids_flow_rate"], color="k", ls="--", lw=0.8, label="paper, B (Fig. 8)")
+    axes[0].set_ylabel(r"$\langle k_p^*\rangle$"); axes[1].set_ylabel(r"$\phi'/(\dot\gamma_0 a^2)$")
+    axes[2].set_ylabel("bed height / a"); axes[2].set_xlabel(r"$t\,\dot\gamma_0$")
+    axes[0].legend(fontsize=6)
+    fig.tight_layout()
+    atomic_write(str(path), lambda tmp: fig.savefig(tmp, format="png"))
+    plt.close(fig)
