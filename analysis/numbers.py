@@ -139,7 +139,18 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
         # names grid points; the measured theta of each run is within a few % of its target
         pts = [(per_case[n].get("theta_target", per_case[n].get("theta")), per_case[n]["solids_flow_rate"],
                 per_case[n].get("solids_flow_rate_stderr", math.nan)) for n in names]
-        out[key] = {**onset.critical_interval(pts, cfg["flux_threshold"], cfg["sigmas"]), "cases": names}
+        found = onset.critical_interval(pts, cfg["flux_threshold"], cfg["sigmas"])
+        extra = {"cases": names, "jump": onset.largest_jump(pts),
+                 "moving": [per_case[n].get("moving_fraction_top", math.nan) for n in names],
+                 "sensitivity": {f: onset.critical_interval(pts, cfg["flux_threshold"] * f, cfg["sigmas"])
+                                 for f in (1 / 3, 3.0)}}
+        undeveloped = [n for n in names if not per_case[n].get("developed", False)]
+        if undeveloped:
+            # the onset from stationary windows only: a spin-up's creep flux passes any threshold
+            out[key] = {**found, "low": None, "high": None, "first_look": (found["low"], found["high"]),
+                        "undeveloped": undeveloped, **extra}
+        else:
+            out[key] = {**found, **extra}
     return out
 
 
@@ -219,19 +230,39 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
         note = ""
         if r.get("missing"):
             note = f"incomplete sweep ({r['n']} runs): not run {', '.join(r['missing'])}"
+        elif r.get("undeveloped"):
+            note = (f"no onset from runs not developed ({len(r['undeveloped'])} of {r['n']}: "
+                    f"{', '.join(r['undeveloped'][:4])}{', ...' if len(r['undeveloped']) > 4 else ''}); "
+                    f"a first look from them: ({_g(r['first_look'][0])}, {_g(r['first_look'][1])}); "
+                    + _sensitivity(r))
         elif r and r["low"] is None and r["high"] is not None:
             note = (f"mobile from the sweep's first run on (theta {_g(r['high'])}): the onset lies below the sweep; "
                     f"threshold {cfg['flux_threshold']:g} (ours); {r['n']} runs")
         elif r:
             sure = f"surely immobile up to {_g(r['low_sure'])}, surely mobile from {_g(r['high_sure'])}"
             note = (f"threshold {cfg['flux_threshold']:g} (ours), noise floor {r['noise_floor']:.2g}"
-                    f"{'' if r['resolved'] else ' (above the threshold: unresolved)'}; {sure}; {r['n']} runs")
+                    f"{'' if r['resolved'] else ' (above the threshold: unresolved)'}; {sure}; {r['n']} runs; "
+                    + _sensitivity(r))
         src = "abstract, Sec. IV C (Fig. 14)" if key[0] in (0.04, 0.12, 0.37) else "Sec. IV C (Fig. 15: no clear trend with Re)"
         d = _developed(per_case, r.get("cases", []))
         needs = sorted(set(r.get("cases", [])) | set(r.get("missing", []))) or _sweep_of(key, all_cases)
         rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note, needs=needs))
         rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note, needs=needs))
     return rows
+
+
+def _sensitivity(r: dict) -> str:
+    """The onset's sensitivity, in words: the interval at a third and at three times the
+    threshold, the largest rise of log flux between neighbouring runs, and the fraction of the
+    top spheres that moved more than 2a in each run (transport, not creep; all ours)."""
+    iv = lambda d: f"({_g(d['low'])}, {_g(d['high'])})"  # noqa: E731
+    sens = r.get("sensitivity", {})
+    parts = [f"threshold /3: {iv(sens[1 / 3])}, x3: {iv(sens[3.0])}"] if sens else []
+    if r.get("jump"):
+        parts.append(f"largest flux rise x{r['jump'][2]:.3g} between theta {_g(r['jump'][0])} and {_g(r['jump'][1])}")
+    if r.get("moving"):
+        parts.append("top spheres moving > 2a: " + ", ".join("—" if not math.isfinite(m) else f"{m:.0%}" for m in r["moving"]))
+    return "; ".join(parts)
 
 
 def _sweep_of(key, all_cases) -> list[str]:

@@ -60,3 +60,14 @@ def critical_interval(points, threshold: float, sigmas: float) -> dict:
     out["high_sure"] = pts[sure_mob[0]][0] if sure_mob else None
     out["low_sure"] = pts[sure_imm[-1]][0] if sure_imm else None
     return out
+
+
+def largest_jump(points, floor: float = 1e-6) -> tuple | None:
+    """(theta before, theta after, factor) of the largest rise of the flux between neighbouring
+    runs of a sweep, read on log flux (fluxes below `floor` count as it): a reading of the onset
+    that needs no threshold (ours). None with fewer than two runs."""
+    pts = sorted((float(t), max(float(f), floor)) for t, f, *_ in points if math.isfinite(f) and math.isfinite(t))
+    if len(pts) < 2:
+        return None
+    i = max(range(len(pts) - 1), key=lambda k: math.log(pts[k + 1][1] / pts[k][1]))
+    return pts[i][0], pts[i + 1][0], pts[i + 1][1] / pts[i][1]

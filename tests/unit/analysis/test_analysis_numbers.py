@@ -40,8 +40,14 @@ def test_numbers_table_and_critical_interval_of_every_sweep(tmp_path):
     assert rows[("Re", "B")]["developed"] == "no: gamma0_drift = 0.08 (limit 0.05)"
     lo, hi = rows[("critical_theta_low", "sweep Re 0.12, density ratio 4")], rows[("critical_theta_high", "sweep Re 0.12, density ratio 4")]
     assert (lo["ours"], hi["ours"]) == (0.10, 0.15) and lo["developed"] == "yes" and "noise floor" in lo["note"]
-    assert rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]["ours"] == 0.15
-    assert rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]["developed"].startswith("no: 4 of 4")
+    # its sensitivity: the same interval at a third and at three times the threshold (3.3e-3),
+    # and the largest rise of the flux, x5000 from 0.10 to 0.15
+    assert "threshold /3: (0.1, 0.15), x3: (0.1, 0.15)" in lo["note"]
+    assert "largest flux rise x5e+03 between theta 0.1 and 0.15" in lo["note"]
+    # the onset from developed runs only: a sweep of undeveloped runs gives none, and its first look in the note
+    rr3 = rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]
+    assert rr3["ours"] is None and "first look from them: (0.15, 0.2)" in rr3["note"]
+    assert rr3["developed"].startswith("no: 4 of 4")
     assert rows[("critical_theta_high", "sweep Re 0.6, density ratio 4")]["ours"] == 0.15
     assert rows[("Re", "A")]["ours"] is None  # not run: no number, no difference
     # a sweep with a run missing gives no interval, and says which is missing
