@@ -10,7 +10,9 @@ The file is numpy's .npz (a zip of .npy arrays) read with allow_pickle=False, so
 checkpoint cannot run code; a JSON header inside it names the scene it belongs to (a hash of the
 complete scene) and the solver code that wrote it (a hash of solver/'s sources). A checkpoint of
 another scene, of other code, or a damaged file is refused by name with the remedy; one of other
-code is resumed only when asked (run --resume-other-code).
+code is resumed only when asked (run --resume-other-code). The run's length is not part of the
+scene a checkpoint names: `--set run.steps=N` with N at the checkpoint's step ends a run there
+(its dataset is that of an N-step run), a larger N extends it.
 """
 from __future__ import annotations
 
@@ -27,14 +29,18 @@ from ..contract.files import stale_temporaries, write_arrays
 from ..errors import SceneError
 from ..scene import dump_scene
 
-VERSION = 2
+VERSION = 3  # 3: the scene hash leaves out run.steps (2 held it)
 SOLVER_DIR = Path(__file__).resolve().parents[1]
 SPHERE_STATE = ("x", "v", "w", "v_last", "w_last")
 
 
 def scene_hash(scene: dict) -> str:
+    """What a checkpoint must match: the complete scene less the checkpoint interval (it may
+    change between attempts) and the run's length (the state at step N does not depend on how
+    many steps were planned, so a checkpoint ends a run early at its step or extends it)."""
     s = dict(scene)
-    s.pop("checkpoint", None)  # the interval may change between attempts
+    s.pop("checkpoint", None)
+    s["run"] = {k: v for k, v in s.get("run", {}).items() if k != "steps"}
     return hashlib.sha256(dump_scene(s).encode()).hexdigest()
 
 
@@ -88,6 +94,9 @@ def load(path, scene, step, rec, other_code: bool = False):
     if header.get("version") != VERSION or header.get("scene_hash") != scene_hash(scene):
         raise SceneError(f"checkpoint {path} belongs to another scene or checkpoint version; remove it to start "
                          f"afresh")
+    if int(header["time"]) > scene["run"]["steps"]:
+        raise SceneError(f"checkpoint {path} is at step {header['time']}, past run.steps = {scene['run']['steps']}: "
+                         f"resume with run.steps >= {header['time']} (at {header['time']} the run ends there)")
     if header.get("source_hash") != source_hash() and not other_code:
         raise SceneError(f"checkpoint {path} was written by other solver code (its sources have changed since); "
                          f"remove it to start afresh, or resume it anyway with --resume-other-code")

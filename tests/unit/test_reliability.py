@@ -98,6 +98,28 @@ def test_a_checkpoint_of_other_code_is_refused_unless_asked(tmp_path, monkeypatc
         assert np.array_equal(resumed[name].values, full[name].values)
 
 
+def test_a_checkpoint_ends_a_run_early_or_extends_it(tmp_path):
+    """The run's length is not part of the scene a checkpoint names: a run stopped at its step-20
+    checkpoint and resumed with run.steps = 20 is the 20-step run, and resumed with run.steps =
+    60 the 60-step run, bit for bit; one resumed with fewer steps than it holds is refused."""
+    from solver.errors import TimeBudgetExhausted
+
+    def scene(steps):
+        return load_scene("couette", [f"run.steps={steps}", "output.interval=10", "checkpoint.interval=20"])
+
+    path = tmp_path / "run.ckpt"
+    with pytest.raises(TimeBudgetExhausted):
+        run_scene(scene(40), progress=False, checkpoint_path=path, deadline=0.0)  # stops at step 20
+    with pytest.raises(SceneError, match="at step 20, past run.steps = 10"):
+        run_scene(scene(10), progress=False, checkpoint_path=path)
+    for steps in (20, 60):
+        resumed = run_scene(scene(steps), progress=False, checkpoint_path=path)
+        full = run_scene(scene(steps), progress=False)
+        assert int(resumed.attrs["steps_done"]) == steps
+        for name in ("ux_mean", "mass", "time"):
+            assert np.array_equal(resumed[name].values, full[name].values), (steps, name)
+
+
 def test_the_code_hash_is_taken_before_the_first_step(tmp_path, monkeypatch):
     """A run's checkpoints name the code it loaded: the sources' hash is taken before the first
     step, so that a source edited while a long run goes on (a new file in solver/, as happened to
