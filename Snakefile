@@ -290,6 +290,8 @@ rule case:
         runtime=case_runtime,
         mem_mb=case_mem_mb,
         cpus_per_task=THREADS,
+        # one unit per case: a cluster gives each job a GPU; on one GPU machine
+        # `--resources gpu=N` runs N cases on it at once (a case leaves it idle most of each step)
         gpu=1 if config.get("backend") == "cuda" else 0,
     params:
         checkpoints=case_checkpoints,

@@ -1,0 +1,61 @@
+"""The prepared device check (config/gpu/check.py, solver/devicecheck.py) without a GPU: its
+budget logic on a fake clock, a step's timeout, and the whole flow under numba-cuda's simulator
+(in a process of its own: the simulator is chosen before numba is imported), with the install,
+the equivalence tests and the bench left out and the profile on a tiny coupled scene."""
+import json
+import os
+import shlex
+import subprocess
+import sys
+import importlib.util
+
+from tests.conftest import ROOT
+
+spec = importlib.util.spec_from_file_location("gpu_check", ROOT / "config" / "gpu" / "check.py")
+check = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(check)
+
+TINY = ["domain.nx=12", "domain.ny=12", "domain.nz=16", "particles.radius=3.0", "walls.top.velocity=[0.01, 0.0]",
+        "particles.ibm.iterations=1", "particles.ibm.scaling=row_sum",
+        "particles.spheres=[{kind: fixed, position: [6, 6, 4]}, {kind: free, position: [6, 6, 10]}]"]
+
+
+def test_summary_first_then_steps_within_the_budget(tmp_path):
+    """summary.json exists before any step; a step gets min(cap, what is left less 5 s); one
+    that outruns it is recorded as a timeout; with under 25 s left the rest are skipped, and SKIP
+    leaves a step out by name."""
+    now = [0.0]
+    c = check.Check(tmp_path, budget=40, skip={"bench"}, clock=lambda: now[0])
+    assert json.loads((tmp_path / "summary.json").read_text())["steps"] == []
+    assert c.step("bench", 10, ["true"]) is None
+    rc = c.step("slow", 60, [sys.executable, "-c", "import time; time.sleep(0.2)"])
+    assert rc == 0 and c.summary["steps"][-1]["timeout_s"] == 35  # 40 left less 5
+    now[0] = 12.0  # 28 s left, 23 after the margin: too few to start
+    assert c.step("late", 10, ["true"]) is None
+    steps = json.loads((tmp_path / "summary.json").read_text())["steps"]
+    assert [s["status"] for s in steps] == ["skipped: SKIP", "ok", "skipped: budget (23 s left)"]
+    c2 = check.Check(tmp_path / "t", budget=100)
+    assert c2.step("hang", 1, [sys.executable, "-c", "import time; time.sleep(30)"]) == 124
+    assert c2.summary["steps"][-1]["status"] == "timeout after 1 s"
+
+
+def test_the_whole_check_runs_under_the_simulator(tmp_path):
+    out = tmp_path / "out"
+    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1", OUT=str(out), BUDGET="400", SKIP="install tests bench",
+               PROFILE_SCENE="sphere_shear", STEPS="2",
+               PROFILE_ARGS=shlex.join(["--warmup", "1"] + [f"--set={s}" for s in TINY]))
+    r = subprocess.run([sys.executable, "config/gpu/check.py"], cwd=ROOT, env=env, capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    summary = json.loads((out / "summary.json").read_text())
+    status = {s["name"]: s["status"] for s in summary["steps"]}
+    assert status == {"info": "ok", "install": "skipped: SKIP", "smoke": "ok", "tests": "skipped: SKIP",
+                      "bench": "skipped: SKIP", "profile": "ok"}, (status, (out / "profile.log").read_text()[-2000:])
+    h = summary["headline"]
+    assert h["smoke.kernel_runs"] is True and h["smoke.float64_atomics"]["exact"] is True
+    assert h["profile.step_s"] > 0 and {"fluid", "immersed boundary"} <= set(h["profile.operators_s_per_step"])
+    per = h["profile.per_step"]
+    # a coupled step launches kernels and moves the spheres' state both ways every step
+    assert per["launches"]["stream_collide"] == 1 and per["launches"]["spread"] >= 1, per
+    assert 5 <= per["launches_total"] <= 30 and per["to_device"] >= 1 and per["to_host"] >= 1, per
+    assert h["profile.sample_s"] > 0 and h["profile.checkpoint_s"] > 0
