@@ -168,20 +168,17 @@ def counting(backend_modules):
             return f
         patch(cls, "__call__", call)
 
-    def to_device(old):
-        def f(*a, **k):
-            counts["to_device"] += 1
-            return old(*a, **k)
-        return f
-    patch(cuda, "to_device", to_device)
-    arr_cls = type(cuda.to_device(np.zeros(1)))
+    def counted(key):
+        def wrapper(old):
+            def f(*a, **k):
+                counts[key] += 1
+                return old(*a, **k)
+            return f
+        return wrapper
 
-    def to_host(old):
-        def f(*a, **k):
-            counts["to_host"] += 1
-            return old(*a, **k)
-        return f
-    patch(arr_cls, "copy_to_host", to_host)
+    arr_cls = type(cuda.to_device(np.zeros(1)))
+    patch(cuda, "to_device", counted("to_device"))
+    patch(arr_cls, "copy_to_host", counted("to_host"))
     try:
         yield counts
     finally:
