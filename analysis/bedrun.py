@@ -145,13 +145,28 @@ def net_weight(ds: xr.Dataset) -> float:
     return 4.0 / 3.0 * np.pi * a**3 * (p["density_ratio"] - 1.0) * float(np.linalg.norm(p["gravity"]))
 
 
-def force_star(ds: xr.Dataset, win=None) -> np.ndarray:
+def hydrodynamic_force(ds: xr.Dataset, raw: bool = False) -> np.ndarray:
+    """The force on every sphere at every sample, (time, particle, 3): "the resolved hydrodynamic
+    force (i.e., not the sub-lattice lubrication force)" (Sec. IV D, Figs. 16-17). The forcing's
+    force F carries the reaction -m_s du of the sphere's own last velocity change, the kicks of
+    collisions and lubrication included (solver/particles/spheres.py: the virtual-mass scheme
+    adds m_s du back on the sphere's side), so a kick shows as a spike of sub-lattice origin; where
+    the dataset records du (contract group `reaction`), F + m_s du is returned, without it. raw:
+    F as recorded."""
+    F = ds.force.values
+    if raw or "velocity_change" not in ds:
+        return F
+    return F + float(ds.attrs["m_virtual"]) * ds.velocity_change.values
+
+
+def force_star(ds: xr.Dataset, win=None, raw: bool = False) -> np.ndarray:
     """F* = F_h / ((4/3) pi a^3 (rho_p - rho) g) of the n_top highest spheres at each sampled
-    time in the window (default: force_window), shape (samples * n_top, 3) (Figs. 17, 18)."""
+    time in the window (default: force_window), shape (samples * n_top, 3) (Figs. 17, 18); F_h
+    the resolved hydrodynamic force (hydrodynamic_force; raw: as the forcing recorded it)."""
     weight = net_weight(ds)
     win = force_window(ds) if win is None else win
     z = ds.position.sel(component="z").values[win.values]
-    F = ds.force.values[win.values]
+    F = hydrodynamic_force(ds, raw)[win.values]
     top = n_top(ds)
     return np.concatenate([F[i, measures.top_spheres(z[i], top)] for i in range(len(z))]) / weight
 

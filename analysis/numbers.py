@@ -35,6 +35,7 @@ def case_numbers(ds: xr.Dataset) -> dict:
     mob = ds.fixed.values == 0
     ux = ds.velocity.values[win][:, mob, 0]
     Fs = bedrun.force_star(ds)
+    Fraw = bedrun.force_star(ds, raw=True)
     flux, flux_err = onset.flux_with_error(ds, g0)
     st = measures.stationarity(ds)
     steps = int(ds.attrs["steps_done"])
@@ -61,6 +62,9 @@ def case_numbers(ds: xr.Dataset) -> dict:
         # ours: the two-sided reading of the cut, |u_x| >= U_co (the book sets it beside the paper's)
         "mean_ux_over_Us_two_sided": bedrun.velocity_pdf(ux, Us, 0.02, two_sided=True)[2],
         "P_Fx_gt_1": bedrun.exceedance(Fs[:, 0]), "P_Fz_gt_1": bedrun.exceedance(Fs[:, 2]),
+        # the same from the force as the forcing recorded it, with the reaction of the spheres' own
+        # kicks in it (ours: what the paper's definition takes out; equal for older datasets)
+        "P_Fx_gt_1_raw": bedrun.exceedance(Fraw[:, 0]), "P_Fz_gt_1_raw": bedrun.exceedance(Fraw[:, 2]),
         "wall_time_s": float(ds.wall_time), "steps": int(ds.attrs["steps_done"]), "mlups": float(ds.mlups),
     }
 

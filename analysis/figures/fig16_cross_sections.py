@@ -24,7 +24,7 @@ def panel_data(ds) -> dict:
     near = np.abs(pos[:, 1] - float(ds.snapshot_y) / a) < 1.0
     pres = ds.snapshot_pressure.values[-1]
     return {"x": ds.x.values / a, "z": z_over_a(ds), "p": (pres - pres.mean()) * a * a / weight,
-            "pos": pos[near], "v": ds.velocity.values[i][near] / (g0 * a), "F": ds.force.values[i][near] / weight}
+            "pos": pos[near], "v": ds.velocity.values[i][near] / (g0 * a), "F": bedrun.hydrodynamic_force(ds)[i][near] / weight}
 
 
 def make(paths: dict, prefix) -> None:

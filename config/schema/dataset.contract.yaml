@@ -11,6 +11,7 @@
 #   results    bed runs that completed: the paper's dimensionless numbers (solver/contract/measures.py)
 #   stationarity  bed runs that completed: the averaging window's statistics and trends
 #   halves     bed runs made before the stationarity group: its drifts by window halves
+#   reaction   sphere runs made after 2026-12-17: what the forcing's force holds of the spheres' own velocity change
 #   snapshots  diagnostics.snapshot_interval > 0
 #   fields     output.fields: the final fluid fields
 #   timing     every run: what the time loop cost
@@ -50,6 +51,8 @@ datasets:
       kind: {group: spheres, dims: [particle], units: "1", long_name: "sphere kind: 0 fixed, 1 prescribed, 2 free"}
       no_slip_residual: {group: spheres, dims: [time], units: *V,
                          long_name: largest |U_s - U| at the surface points after forcing}
+      velocity_change: {group: reaction, dims: [time, particle, component], units: *V,
+                        long_name: "velocity change du of the last velocity update since the forcing before it (collisions and lubrication included): the forcing's force carries its reaction -m_virtual du"}
       collisions: {group: spheres, dims: [time], units: "1", long_name: hard-sphere collisions in the last step}
       ux_interstitial: {group: bed, dims: [time, z], units: *V,
                         long_name: x-y averaged streamwise liquid velocity over the cells outside the spheres}
@@ -118,6 +121,7 @@ datasets:
       fluid: [title, scene, status, steps_done, models, nu, tau, tau_minus, magic, collision, dtype, H,
               conventions, solver_version, git_revision]
       spheres: [a, a_g, density_ratio, ibm_points_per_sphere]
+      reaction: [m_virtual]
       results: [average_from, shear_fit_z, developed, not_developed_because]
       # written by `python -m solver case` only
       case: [case, profile, bed, theta_target, Re_target]

@@ -76,6 +76,10 @@ class Spheres:
         self.i_virtual = 0.0
         self._v_last = self.v.copy()
         self._w_last = self.w.copy()
+        # du(t) of the last velocity update (module docstring): collisions and lubrication since
+        # the forcing before included; its reaction -m_s du is in the forcing's force (recorded,
+        # so that analysis can take the resolved force without it)
+        self.du = np.zeros_like(self.v)
 
     def set_virtual_inertia(self, m_s: float, i_s: float):
         """The forcing's constraint mass and moment of inertia (see the module docstring)."""
@@ -94,7 +98,7 @@ class Spheres:
         sphere, from the forcing at the present velocities) and the net weight, with the
         virtual-mass terms of the module docstring (u(t) - u(t-1) includes what collisions and
         lubrication changed since the last forcing)."""
-        _accelerate(self.v, self.w, self._v_last, self._w_last, self.free, np.ascontiguousarray(F),
+        _accelerate(self.v, self.w, self._v_last, self._w_last, self.du, self.free, np.ascontiguousarray(F),
                     np.ascontiguousarray(T), self.g, float(dt), self.m_eff, self.i_eff, self.m_virtual,
                     self.i_virtual)
 
@@ -113,7 +117,7 @@ class Spheres:
 
 
 @njit(cache=True)
-def _accelerate(v, w, v_last, w_last, free, F, T, g, dt, m_e, i_e, m_s, i_s):
+def _accelerate(v, w, v_last, w_last, du, free, F, T, g, dt, m_e, i_e, m_s, i_s):
     """The virtual-mass velocity update of the module docstring, sphere by sphere."""
     for k in range(v.shape[0]):
         if not free[k]:
@@ -121,6 +125,7 @@ def _accelerate(v, w, v_last, w_last, free, F, T, g, dt, m_e, i_e, m_s, i_s):
         for d in range(3):
             dv = v[k, d] - v_last[k, d]
             dw = w[k, d] - w_last[k, d]
+            du[k, d] = dv
             v_last[k, d] = v[k, d]
             w_last[k, d] = w[k, d]
             v[k, d] += (dt * (F[k, d] + m_e * g[d]) + m_s * dv) / (m_e + m_s)

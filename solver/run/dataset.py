@@ -59,6 +59,8 @@ def _sphere_variables(rec: Recorder) -> dict:
         "no_slip_residual": variable("no_slip_residual", np.array(s["res"])),
         "collisions": variable("collisions", np.array(s["ncoll"], dtype=np.int64)),
     }
+    if "pdu" in s:
+        out["velocity_change"] = variable("velocity_change", np.array(s["pdu"]))
     if rec.bed is not None:
         out.update({name: variable(name, np.array(s[name])) for name in
                     ("ux_interstitial", "phi", "solids_flux", "phi_omega_y", "bed_height")})
@@ -73,7 +75,7 @@ def finish(scene: dict, info: SceneInfo, step: Stepper, rec: Recorder, wall: flo
     ds = series_dataset(rec)
     if step.spheres is not None:
         ds.attrs.update({"a": step.spheres.a, "a_g": step.ibm.a_g, "density_ratio": step.spheres.density_ratio,
-                         "ibm_points_per_sphere": len(step.ibm.normals)})
+                         "ibm_points_per_sphere": len(step.ibm.normals), "m_virtual": step.spheres.m_virtual})
     if scene["output"]["fields"] and status == "complete":
         rho, u = fl.macroscopic()
         ds["rho"] = variable("rho", rho.copy())

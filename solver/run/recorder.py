@@ -34,6 +34,7 @@ class Recorder:
         if sp is None:
             return
         self._add(px=sp.x.copy(), pv=sp.v.copy(), pw=sp.w.copy(), pF=self.step.F.copy(), pT=self.step.T.copy(),
+                  pdu=sp.du.copy(),
                   res=np.nan if self.step.residual is None else self.step.residual,
                   ncoll=self.step.n_collisions)
         if self.bed is not None:

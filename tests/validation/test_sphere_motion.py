@@ -113,3 +113,25 @@ def test_the_ladders_wall_measure_at_the_quick_rung():
     assert abs(r["drag_error"]) < 0.07, r
     assert -0.30 < r["torque_error"] < 0.0, r
     assert r["box"] == 30 and r["steps"] == 900
+
+
+def test_a_kick_comes_back_as_the_reaction_the_resolved_force_leaves_out():
+    """A free sphere at rest in fluid at rest, its velocity kicked by du (as a collision does):
+    the next forcing's force is the reaction -m_s du (m_s: the forcing's constraint mass, the
+    force at unit velocity from rest, measured in a smaller box; the box changes it by 0.02%
+    here, so within 1%), the step records du, and F + m_s du, the resolved force analysis takes
+    for the paper's (analysis/bedrun.py::hydrodynamic_force), keeps less than 1% of the spike."""
+    from solver.coupling.stepper import Stepper
+    from solver.scene import load_scene
+
+    st = Stepper(load_scene("sphere_settling", ["particles.gravity=[0, 0, 0]", "particles.balance_weight=false"]))
+    st(2)
+    sp = st.spheres
+    m_s = sp.m_virtual
+    kick = 1e-3
+    sp.v[0, 0] += kick
+    st(1)
+    F = st.F[0, 0]
+    assert sp.du[0, 0] == pytest.approx(kick, rel=1e-12)
+    assert F == pytest.approx(-m_s * kick, rel=0.01)
+    assert abs(F + m_s * sp.du[0, 0]) < 0.01 * abs(F)
