@@ -20,9 +20,10 @@ def test_rungs_with_the_same_numerics_are_measured_once(monkeypatch):
     m = ladder.load_measure()
     rows = ladder.rung_errors(load_profiles(), m, variants=True)
     rungs = [r["rung"] for r in rows]
-    # smoke, quick and long have the same a, nu and forcing: one rung
-    assert rungs.count("smoke, quick, long") == len(m["array_box_over_a"])
-    assert "paper" in rungs and "quick_a4" in rungs
+    # smoke, quick, long and steady have the same a, nu and forcing: one rung (steady's wider
+    # lubrication cutoff does not enter the drag of a sphere array); quick_a4 and steady_a4 another
+    assert rungs.count("smoke, quick, long, steady") == len(m["array_box_over_a"])
+    assert "paper" in rungs and "quick_a4, steady_a4" in rungs
     assert rungs.count("variant") == len(m["variants"]) * len(m["array_box_over_a"])
     assert len(calls) == 3 + len(m["variants"])
     assert (6.0, 0.1, "float64", Forcing.from_section({"iterations": 3})) in calls  # the old paper forcing
