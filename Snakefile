@@ -352,7 +352,7 @@ rule steady:
     # those of the stationary rung:  snakemake -c 2 steady --config profile=steady cases=[B,B2]
     input:
         datasets=expand(R + "/{profile}/cases/{case}.nc", profile=PROFILE, case=NUMBER_CASES),
-        src=ANALYSIS_SRC + ["analysis/steady.py", "analysis/figures/motion.py"],
+        src=ANALYSIS_SRC + ["analysis/figures/motion.py"],
     output:
         runs=f"{R}/{PROFILE}/steady/runs.csv",
         numbers=f"{R}/{PROFILE}/steady/numbers.csv",

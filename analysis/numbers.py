@@ -36,8 +36,8 @@ def case_numbers(ds: xr.Dataset) -> dict:
     ux = ds.velocity.values[win][:, mob, 0]
     Fs = bedrun.force_star(ds)
     Fraw = bedrun.force_star(ds, raw=True)
-    flux, flux_err = onset.flux_with_error(ds, g0)
     st = measures.stationarity(ds)
+    flux, flux_err = bedrun.solids_flow_rate(ds, g0), st["flux_stderr"]  # onset.flux_with_error's pair
     steps = int(ds.attrs["steps_done"])
     start = float(ds.attrs.get("average_from", 0))
     return {
@@ -116,6 +116,11 @@ def sweeps(per_case: dict) -> dict:
     return {k: sorted(v, key=lambda n: per_case[n]["theta_target"]) for k, v in sorted(groups.items()) if len(v) >= 3}
 
 
+def case_names(cases_path: Path = CASES) -> list[str]:
+    """The names of the catalogue's cases (config/cases.yaml), in its order."""
+    return list(yaml.safe_load(Path(cases_path).read_text())["cases"])
+
+
 def sweep_members(name: str, all_cases) -> list[str]:
     """Every case of config/cases.yaml in the sweep that `name` belongs to, by the catalogue's
     naming: S_Re<Re>_rr<rho>_th<theta> (Fig. 14) share all but the theta, R_th<theta>_Re<Re>
@@ -132,7 +137,7 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
     a sweep some of whose runs are not in the run is reported with them as `missing` and no
     interval (an onset read off part of a sweep would be an artefact of what ran)."""
     cfg = settings.load()["onset"]
-    all_cases = list(yaml.safe_load(Path(cases_path).read_text())["cases"])
+    all_cases = case_names(cases_path)
     out = {}
     for key, names in sweeps(per_case).items():
         missing = sorted(set().union(*(sweep_members(n, all_cases) for n in names)) - set(per_case))
@@ -226,7 +231,7 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
     cfg = settings.load()["onset"]
     found = onset_intervals(per_case, cases_path)
     keys = sorted(set(found) | {(0.12, 4.0)})
-    all_cases = list(yaml.safe_load(Path(cases_path).read_text())["cases"])
+    all_cases = case_names(cases_path)
     rows = []
     for key in keys:
         r = found.get(key, {})
@@ -293,7 +298,7 @@ def exceedance_rows(per_case: dict, forces: dict, cases_path: Path = CASES) -> l
              ("P_Fz_gt_1_min_theta_ge_0p15", lambda t: t >= 0.15 - 1e-9, "P_Fz_gt_1", min, "at or above", forces["P_Fz_star_gt_1"]),
              ("P_Fx_gt_1_min_theta_ge_0p1", lambda t: t >= 0.1 - 1e-9, "P_Fx_gt_1", min, "at or above", forces["P_Fx_star_gt_1"])]
     rows = []
-    sweep = _sweep_of((0.12, 4.0), list(yaml.safe_load(Path(cases_path).read_text())["cases"]))
+    sweep = _sweep_of((0.12, 4.0), case_names(cases_path))
     for q, cond, key, agg, side, statement in specs:
         v = pick(cond, key, agg)
         keeps = "" if v is None else ("keeps to it" if (v < eps if side == "below" else v >= eps) else "does NOT keep to it")

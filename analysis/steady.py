@@ -15,7 +15,6 @@ From the case datasets of one profile (`python -m analysis steady DATASET... -o 
 """
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -92,24 +91,6 @@ def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None
             frames = motion_frames(datasets[name])
             written.append(write_arrays(frames, out / f"motion_{name}.npz"))
     return [Path(p) for p in written]
-
-
-def read_runs(folder: Path) -> list[dict]:
-    """runs.csv of a steady folder, numbers as floats and `developed` as a bool."""
-    import csv
-
-    with open(Path(folder) / "runs.csv") as fh:
-        rows = list(csv.DictReader(fh))
-    for r in rows:
-        for k, v in r.items():
-            if k == "developed":
-                r[k] = v == "True"
-            elif k not in ("case", "profile", "machine", "git_revision", "not_developed_because"):
-                try:
-                    r[k] = float(v)
-                except ValueError:
-                    r[k] = math.nan
-    return rows
 
 
 def read_csv(path) -> list[dict]:

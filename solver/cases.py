@@ -170,11 +170,14 @@ def case_scene(case_name: str, profile_name: str, bed_path: str, bed_height: flo
 
 def lubrication_delta(case: dict, prof: dict) -> float:
     """The case's lubrication cutoff delta (radii), raised to the profile's lubrication_delta_min
-    lattice spacings where it sets one: the paper's delta = 0.2a is 1.2 spacings at its a = 6
-    ("delta = 0.2a", Sec. III), and on a coarse grid the same 0.2a would fall below the gap the
-    lattice resolves, so that gaps in between get neither resolved nor modelled lubrication."""
-    a = float(prof["a"])
-    return max(float(case["delta"]), prof["lubrication_delta_min"] / a) if "lubrication_delta_min" in prof else case["delta"]
+    lattice spacings where it sets one. The paper switches lubrication off where "the LBM can
+    accurately account for the hydrodynamic interaction between the spheres (typically if
+    s > Delta)" and uses "delta = 0.2a" at a = 6, i.e. 1.2 spacings (Sec. III); on a coarse grid
+    the same 0.2a falls below the gap the lattice resolves, so that gaps in between would get
+    neither resolved nor modelled lubrication."""
+    if "lubrication_delta_min" not in prof:
+        return case["delta"]
+    return max(float(case["delta"]), prof["lubrication_delta_min"] / float(prof["a"]))
 
 
 def _given(prof: dict, key: str) -> dict:

@@ -113,7 +113,7 @@ def k_star(ds: xr.Dataset, gamma0: float) -> np.ndarray:
 
 def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
     """phi'(t): the solids flux phi u_px integrated over z at each sample, per unit width, in
-    units of gamma0 a^2 (Figs. 8, 14: "the solids flow rate per unit width ... phi'")."""
+    units of gamma0 a^2 (the solids flux of Figs. 8 and 14)."""
     a = float(ds.attrs["a"])
     dz = float(ds.z[1] - ds.z[0])
     return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
