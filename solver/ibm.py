@@ -43,16 +43,16 @@ the previous step spread. The spheres stay on the host: their centres and veloci
 backend once per step, the force and torque on them come back once.
 
 Blocks (the CPU backend; solver/backends/cpu/ibm_blocks.py). The supports of one sphere's points
-lie in a box of at most (ceil(2 a_g) + m)^3 nodes, so the step works sphere by sphere and plane
-by plane: the points, their weights and their order by support plane, per sphere; the force
-field cleared where the previous step spread, the point volumes spread and u* computed over
-the boxes' rows, per z-plane (each plane written by one thread, from the
-spheres whose box covers it); the interpolation, correction, force and torque, per sphere; the
-spreading, per z-plane. Four parallel regions a step for one forcing pass instead of one per
-array operation, no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
-points. The sums are those of the point-by-point kernels in another order (a node's force
-sphere by sphere), equal to round-off (tests/unit/backends/test_ibm_blocks.py) and independent
-of the thread count. The point-by-point kernels stay the CUDA backend's forcing and the CPU's
+lie in a box of at most (ceil(2 a_g) + m)^3 nodes, so the step works sphere by sphere and slab
+by slab (a few z-planes): the points, their weights and their order by support plane, per sphere;
+the force field cleared where the previous step spread, the point volumes spread and u* computed
+over the boxes' rows, per slab (each slab written by one thread, from the spheres whose box
+reaches it); the interpolation, correction, force and torque, per sphere; the spreading, per
+slab. Four parallel regions a step for one forcing pass instead of one per array operation, no
+whole-grid scan, and a sphere that has not moved (a glued one) keeps its points. The sums are
+those of the point-by-point kernels in another order (a node's force sphere by sphere), equal to
+round-off (tests/unit/backends/test_ibm_blocks.py) and independent of the thread count and the
+slab width. The point-by-point kernels stay the CUDA backend's forcing and the CPU's
 reference (`blocks=False`; the bench times both).
 """
 from __future__ import annotations

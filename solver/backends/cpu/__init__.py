@@ -111,11 +111,16 @@ class CpuBackend:
     def ibm_cover_rows(self, *args):
         KB.cover_rows(*args)
 
-    def ibm_prepare(self, *args):
-        KB.prepare_planes(*args, numba.get_num_threads())
+    def ibm_prepare(self, h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic,
+                    bn, uwall, g, ustar):
+        nt = numba.get_num_threads()
+        KB.prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts,
+                         z_periodic, bn, uwall, g, ustar, KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
 
     def ibm_correct(self, *args):
         KB.correct(*args, numba.get_num_threads())
 
-    def ibm_spread(self, *args):
-        KB.spread_planes(*args, numba.get_num_threads())
+    def ibm_spread(self, F_, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field):
+        nt = numba.get_num_threads()
+        KB.spread_slabs(F_, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field,
+                        KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)

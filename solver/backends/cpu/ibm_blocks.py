@@ -11,14 +11,17 @@ The surface points of a sphere reach only the nodes of a box around it, at most
 2. The spheres sorted by the first plane of their box (the reference's bucket_by_plane, a box
    being a support of bn planes), and `cover_rows` (serial) the x-range of every lattice row
    the boxes cover.
-3. `prepare_planes`, in parallel over z-planes: the force field and spread volumes cleared on
-   the ranges the previous step covered, the point volumes spread (row-sum scaling), and u*
-   computed on the covered ranges.
-4. `correct`, in parallel over spheres: u* (and the spread volumes) copied from the lattice into
-   a block of the sphere's box (small enough for the first-level cache at a = 3), interpolated
-   at the points, the correction computed, force and torque summed.
-5. `spread_planes`, in parallel over z-planes: the corrections spread, each plane by one thread
-   from the points of the spheres whose box covers it.
+3. `prepare_slabs`, in parallel over slabs of a few z-planes (`slab_width`): the force field and
+   spread volumes cleared on the ranges the previous step covered, the point volumes spread
+   (row-sum scaling), and u* computed on the covered ranges.
+4. `correct`, in parallel over spheres: u* (and the spread volumes) interpolated at the points
+   straight from the lattice, the correction computed, force and torque summed.
+5. `spread_slabs`, in parallel over slabs: the corrections spread, each slab by one thread from
+   the points of the spheres whose box reaches it, a point once per slab (not once per plane).
+
+The 3-point kernel's interpolation and spreading (`_interp3`, `_spread3`) are unrolled on
+unsigned flat indices (numba tests a signed index for wrap-around at every access); other kernels
+take the general loops. Same products and order either way.
 
 Four parallel regions a step for one forcing pass (two more per further pass), each with the
 work of its points; no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
@@ -26,8 +29,9 @@ points. Interpolation sums a point's support in the reference kernel's order; a 
 force is summed sphere by sphere (spheres in the order of their box's first plane, then index;
 a sphere's points by their support's first plane) instead of in the order of the points' first
 plane, and the weights come from another formula of the same kernel, so the forcing differs
-from the reference's by round-off. No sum depends on the thread count: spheres are
-independent, and each plane is written by one thread in an order fixed by the positions alone.
+from the reference's by round-off. No sum depends on the thread count or the slab width:
+spheres are independent, and each plane is written by one thread in an order fixed by the
+positions alone (tests/unit/backends/test_ibm_blocks.py).
 """
 from __future__ import annotations
 
@@ -226,80 +230,226 @@ def _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, s
                 l += nz
 
 
-@njit(cache=True, parallel=True, boundscheck=False)
-def spread_planes(F, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field, nt):
-    """field += the point forces F spread, in parallel over planes (each written by one thread)."""
-    nz = field.shape[1]
-    n = porder.shape[0] // max(origin.shape[0], 1)
-    per = (nz + nt - 1) // nt
-    for slot in prange(per * nt):
-        K = _dealt(slot, per, nt)
-        if K >= nz:
+def slab_width(nz: int, bn: int, z_periodic: bool, nt: int) -> int:
+    """Planes per slab of the spreading (0: plane by plane). A slab's thread visits the spheres
+    whose box may reach it by the box's first plane, unwrapped from the slab's first plane less
+    bn - 1, so a node at plane K meets each sphere at most once (within the bn planes below K) as
+    long as a box is no taller than a periodic side (bn <= nz); a box that is taller spreads
+    plane by plane. About four slabs a thread keep the threads balanced where the bed fills the
+    lower planes only; a slab of w planes visits a point of m planes (w + m - 1) / w times."""
+    if z_periodic and bn > nz:
+        return 0
+    return max(2, min(8, nz // (4 * max(nt, 1))))
+
+
+@njit(cache=True, inline="always")
+def _wrap3(v, n):
+    """The three indices v, v + 1, v + 2 mod n of a support (v >= 0), as unsigned integers: numba
+    checks a signed index for wrap-around at every access, an unsigned one not."""
+    while v >= n:
+        v -= n
+    v1 = v + 1 if v + 1 < n else 0
+    v2 = v1 + 1 if v1 + 1 < n else 0
+    return np.uint64(v), np.uint64(v1), np.uint64(v2)
+
+
+@njit(cache=True, inline="always")
+def _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, nc, wts, ny, nx, ff):
+    """The 3-point kernel's spreading of one point onto planes K0 <= K < K1 of the flat field ff
+    (nc, nz ny nx): the reference's products and order (weights z, y, x; nodes plane, row, x)."""
+    u0, u1, u2 = _wrap3(ix, nx)
+    j0, j1, j2 = _wrap3(jy, ny)
+    unx = np.uint64(nx)
+    for a in range(3):
+        K = kb + a
+        if K < K0 or K >= K1:
             continue
-        _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field)
+        wz = wts[L, 2, a]
+        rk = np.uint64(K) * np.uint64(ny)
+        for b in range(3):
+            j = j0 if b == 0 else (j1 if b == 1 else j2)
+            wzy = wz * wts[L, 1, b]
+            r = (rk + j) * unx
+            for c in range(3):
+                q = r + (u0 if c == 0 else (u1 if c == 1 else u2))
+                dd = wzy * wts[L, 0, c]
+                ff[0, q] += dd * f0
+                if nc == 3:
+                    ff[1, q] += dd * f1
+                    ff[2, q] += dd * f2
+
+
+@njit(cache=True, inline="always")
+def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field,
+                 ff, ii, jj):
+    """field[:, K0:K1] += what the points spread there, a node's terms in the order of the plane
+    kernel (_spread_plane): spheres by their box's first plane (unwrapped from K0 - bn + 1) and
+    index, a sphere's points by their support's first plane and index. Each point is visited
+    once per slab instead of once per plane. field has 3 components (F dV) or one (dV); ff is
+    its flat view."""
+    nc, nz, ny, nx = field.shape
+    m = wts.shape[2]
+    for bu in range(K0 - bn + 1, K1):
+        b = bu % nz if z_periodic else bu + bn - 1
+        for p in range(starts[b], starts[b + 1]):
+            s = order[p]
+            if extent[s, 0] == 0:
+                continue
+            # the box's first plane seen from this slab (between walls: the plane itself; the
+            # lowest bucket also holds any box that starts further below)
+            base = bu if z_periodic else origin[s, 2]
+            lzlo = max(0, K0 - base - m + 1)
+            lzhi = min(bn - 1, K1 - base - 1)
+            if lzlo > lzhi:
+                continue
+            oxw = origin[s, 0] % nx
+            oyw = origin[s, 1] % ny
+            for q in range(pstart[s, lzlo], pstart[s, lzhi + 1]):
+                L = porder[s * n + q]
+                if nc == 3:
+                    f0 = F[L, 0] * dV
+                    f1 = F[L, 1] * dV
+                    f2 = F[L, 2] * dV
+                else:
+                    f0 = dV
+                    f1 = f2 = 0.0
+                ix = oxw + i0[L, 0] - origin[s, 0]
+                jy = oyw + i0[L, 1] - origin[s, 1]
+                kb = base + i0[L, 2] - origin[s, 2]
+                if m == 3:
+                    if nc == 3:
+                        _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, 3, wts, ny, nx, ff)
+                    else:
+                        _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, 1, wts, ny, nx, ff)
+                    continue
+                _run_from(ix, m, nx, ii)
+                _run_from(jy, m, ny, jj)
+                for a in range(m):
+                    K = kb + a
+                    if K < K0 or K >= K1:
+                        continue
+                    wz = wts[L, 2, a]
+                    for bb in range(m):
+                        wzy = wz * wts[L, 1, bb]
+                        j = jj[bb]
+                        for c in range(m):
+                            dd = wzy * wts[L, 0, c]
+                            field[0, K, j, ii[c]] += dd * f0
+                            if nc == 3:
+                                field[1, K, j, ii[c]] += dd * f1
+                                field[2, K, j, ii[c]] += dd * f2
+
+
+@njit(cache=True, inline="always")
+def _spread_into(K0, K1, w, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field,
+                 ff, ii, jj):
+    """field[:, K0:K1] += what the points spread there: a slab at once (w > 0), or plane by plane
+    (w = 0, a periodic side too short for slabs: slab_width)."""
+    if w > 0:
+        _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn,
+                     field, ff, ii, jj)
+    else:
+        for K in range(K0, K1):
+            _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field)
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def prepare_planes(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn,
-                   uwall, g, ustar, nt):
-    """Per plane (parallel): field and aux cleared on the row ranges the previous step covered
-    (prev, left uncovered for the next step's cover_rows), the point volumes spread onto aux (when
-    it has a component: row-sum scaling), and u* = (sum_q c_q f_q + g/2) / rho on the row ranges
-    this step covers (cur), from the populations the next stream delivers (the reference's
-    velocity_at_marked, same arithmetic, in contiguous loops along the row)."""
+def spread_slabs(F, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field, w, nt):
+    """field += the point forces F spread, in parallel over slabs of w planes (slab_width; w = 0:
+    single planes), each written by one thread. Every w gives the same sums, bit for bit."""
+    nc, nz, ny, nx = field.shape
+    n = porder.shape[0] // max(origin.shape[0], 1)
+    ff = field.reshape(nc, nz * ny * nx)
+    W = max(w, 1)
+    nslab = (nz + W - 1) // W
+    per = (nslab + nt - 1) // nt
+    for slot in prange(per * nt):
+        S = _dealt(slot, per, nt)
+        if S >= nslab:
+            continue
+        ii = np.empty(4, dtype=np.int64)
+        jj = np.empty(4, dtype=np.int64)
+        _spread_into(S * W, min(nz, S * W + W), w, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts,
+                     z_periodic, bn, field, ff, ii, jj)
+
+
+@njit(cache=True, parallel=True, boundscheck=False)
+def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn,
+                  uwall, g, ustar, w, nt):
+    """Per slab of w planes (parallel; slab_width, w = 0: single planes): field and aux cleared on
+    the row ranges the previous step covered (prev, left uncovered for the next step's
+    cover_rows), the point volumes spread onto aux (when it has a component: row-sum scaling),
+    and u* = (sum_q c_q f_q + g/2) / rho on the row ranges this step covers (cur), from the
+    populations the next stream delivers (the reference's velocity_at_marked, same arithmetic, in
+    contiguous loops along the row)."""
     nq, nz, ny, nx = h.shape
     na = aux.shape[0]
     n = porder.shape[0] // max(origin.shape[0], 1)
-    per = (nz + nt - 1) // nt
+    af = aux.reshape(na, nz * ny * nx)
+    W = max(w, 1)
+    nslab = (nz + W - 1) // W
+    per = (nslab + nt - 1) // nt
     for slot in prange(per * nt):
-        K = _dealt(slot, per, nt)
-        if K >= nz:
+        S = _dealt(slot, per, nt)
+        if S >= nslab:
             continue
-        for j in range(ny):
-            lo, hi = prev[0, K, j], prev[1, K, j]
-            if lo < hi:
-                prev[0, K, j] = nx
-                prev[1, K, j] = 0
-                field[0, K, j, lo:hi] = 0.0
-                field[1, K, j, lo:hi] = 0.0
-                field[2, K, j, lo:hi] = 0.0
-                for q in range(na):
-                    aux[q, K, j, lo:hi] = 0.0
+        K0, K1 = S * W, min(nz, S * W + W)
+        for K in range(K0, K1):
+            for j in range(ny):
+                lo, hi = prev[0, K, j], prev[1, K, j]
+                if lo < hi:
+                    prev[0, K, j] = nx
+                    prev[1, K, j] = 0
+                    field[0, K, j, lo:hi] = 0.0
+                    field[1, K, j, lo:hi] = 0.0
+                    field[2, K, j, lo:hi] = 0.0
+                    for q in range(na):
+                        aux[q, K, j, lo:hi] = 0.0
         if na > 0:
+            ii = np.empty(4, dtype=np.int64)
+            jj = np.empty(4, dtype=np.int64)
             # (the point forces are not read for a one-component field: any 2-D float array)
-            _spread_plane(K, wts[:, 0], dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn,
-                          aux)
+            _spread_into(K0, K1, w, wts[:, 0], dV, i0, wts, porder, pstart, n, origin, extent, order, starts,
+                         z_periodic, bn, aux, af, ii, jj)
         buf = np.empty((nq, nx), dtype=h.dtype)
         acc = np.empty((4, nx))
-        for j in range(ny):
-            lo, hi = cur[0, K, j], cur[1, K, j]
-            if lo >= hi:
-                continue
-            # a wide range: the fluid's row gather (contiguous copies); a narrow one, its nodes
-            if 2 * (hi - lo) >= nx:
-                _gather_row(h, K, j, buf, z_periodic, uwall)
-            else:
-                _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
-            # the moments along the row, each node's populations summed in the order q = 0..18
-            # (contiguous loops over x, as the fluid's row moments)
+        for K in range(K0, K1):
+            _ustar_plane(h, K, cur, buf, acc, z_periodic, uwall, g, ustar)
+
+
+@njit(cache=True, inline="always")
+def _ustar_plane(h, K, cur, buf, acc, z_periodic, uwall, g, ustar):
+    """u* on the row ranges of plane K that this step covers (prepare_slabs)."""
+    nq, nz, ny, nx = h.shape
+    for j in range(ny):
+        lo, hi = cur[0, K, j], cur[1, K, j]
+        if lo >= hi:
+            continue
+        # a wide range: the fluid's row gather (contiguous copies); a narrow one, its nodes
+        if 2 * (hi - lo) >= nx:
+            _gather_row(h, K, j, buf, z_periodic, uwall)
+        else:
+            _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
+        # the moments along the row, each node's populations summed in the order q = 0..18
+        # (contiguous loops over x, as the fluid's row moments)
+        for i in range(lo, hi):
+            acc[0, i] = 0.0
+            acc[1, i] = 0.0
+            acc[2, i] = 0.0
+            acc[3, i] = 0.0
+        for q in range(nq):
+            cxq, cyq, czq = CXF[q], CYF[q], CZF[q]
             for i in range(lo, hi):
-                acc[0, i] = 0.0
-                acc[1, i] = 0.0
-                acc[2, i] = 0.0
-                acc[3, i] = 0.0
-            for q in range(nq):
-                cxq, cyq, czq = CXF[q], CYF[q], CZF[q]
-                for i in range(lo, hi):
-                    f = buf[q, i]
-                    acc[0, i] += f
-                    acc[1, i] += cxq * f
-                    acc[2, i] += cyq * f
-                    acc[3, i] += czq * f
-            for i in range(lo, hi):
-                inv = 1.0 / (1.0 + acc[0, i])
-                ustar[0, K, j, i] = (acc[1, i] + 0.5 * g[0]) * inv
-                ustar[1, K, j, i] = (acc[2, i] + 0.5 * g[1]) * inv
-                ustar[2, K, j, i] = (acc[3, i] + 0.5 * g[2]) * inv
+                f = buf[q, i]
+                acc[0, i] += f
+                acc[1, i] += cxq * f
+                acc[2, i] += cyq * f
+                acc[3, i] += czq * f
+        for i in range(lo, hi):
+            inv = 1.0 / (1.0 + acc[0, i])
+            ustar[0, K, j, i] = (acc[1, i] + 0.5 * g[0]) * inv
+            ustar[1, K, j, i] = (acc[2, i] + 0.5 * g[1]) * inv
+            ustar[2, K, j, i] = (acc[3, i] + 0.5 * g[2]) * inv
 
 
 @njit(cache=True, inline="always")
@@ -344,6 +494,38 @@ def _run_from(v, m, n, out):
             v = 0
 
 
+@njit(cache=True, inline="always")
+def _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, na):
+    """The 3-point kernel's interpolation at point L of the flat fields uf (3 components) and,
+    when na > 0, af[0]: interp_point's products and order on unsigned indices (kk[a] < 0: a plane
+    beyond a wall)."""
+    u0, u1, u2 = _wrap3(ix, nx)
+    j0, j1, j2 = _wrap3(jy, ny)
+    unx = np.uint64(nx)
+    s0 = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    sa = 0.0
+    for a in range(3):
+        k = kk[a]
+        if k < 0:
+            continue
+        rk = np.uint64(k) * np.uint64(ny)
+        for b in range(3):
+            j = j0 if b == 0 else (j1 if b == 1 else j2)
+            wzy = wts[L, 2, a] * wts[L, 1, b]
+            r = (rk + j) * unx
+            for c in range(3):
+                q = r + (u0 if c == 0 else (u1 if c == 1 else u2))
+                d = wzy * wts[L, 0, c]
+                s0 += d * uf[0, q]
+                s1 += d * uf[1, q]
+                s2 += d * uf[2, q]
+                if na > 0:
+                    sa += d * af[0, q]
+    return s0, s1, s2, sa
+
+
 @njit(cache=True, parallel=True, boundscheck=False)
 def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf, scale, fraction, two_rho,
             half_inv_rho, FL, dF, dV, normals, radius, F, T, last, nt):
@@ -358,6 +540,8 @@ def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf,
     m = wts.shape[2]
     na = aux.shape[0] if first else 0
     nz, ny, nx = src.shape[1], src.shape[2], src.shape[3]
+    uf = src.reshape(3, nz * ny * nx)
+    af = aux.reshape(aux.shape[0], aux.shape[1] * aux.shape[2] * aux.shape[3])
     for t in prange(nt):
         ii = np.empty(4, dtype=np.int64)  # per thread, not per point
         jj = np.empty(4, dtype=np.int64)
@@ -370,15 +554,23 @@ def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf,
             ozw = origin[s, 2] % nz
             for p in range(n):
                 L = s * n + p
-                _run_from(oxw + i0[L, 0] - origin[s, 0], m, nx, ii)
-                _run_from(oyw + i0[L, 1] - origin[s, 1], m, ny, jj)
+                ix = oxw + i0[L, 0] - origin[s, 0]
+                jy = oyw + i0[L, 1] - origin[s, 1]
                 if z_periodic:
                     _run_from(ozw + i0[L, 2] - origin[s, 2], m, nz, kk)
                 else:
                     for a in range(m):
                         k = i0[L, 2] + a
                         kk[a] = k if 0 <= k < nz else -1
-                s0, s1, s2, sa = interp_point(src, aux, na, L, wts, ii, jj, kk, m)
+                if m == 3:
+                    if na > 0:
+                        s0, s1, s2, sa = _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, 1)
+                    else:
+                        s0, s1, s2, sa = _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, 0)
+                else:
+                    _run_from(ix, m, nx, ii)
+                    _run_from(jy, m, ny, jj)
+                    s0, s1, s2, sa = interp_point(src, aux, na, L, wts, ii, jj, kk, m)
                 if first:
                     Ustar[L, 0] = s0
                     Ustar[L, 1] = s1

@@ -122,3 +122,23 @@ def test_a_non_finite_sphere_is_refused_by_name():
     ib = SphereBoundary(2.6, Forcing.from_section({"iterations": 1, "scaling": "row_sum"}))
     with pytest.raises(FloatingPointError, match="non-finite"):
         ib.force(fl, x, np.zeros_like(x), np.zeros_like(x))
+
+
+@pytest.mark.parametrize("z_periodic", [False, True], ids=["walls", "periodic"])
+@pytest.mark.parametrize("kernel", ["roma3", "peskin4"])
+def test_every_slab_width_spreads_the_same_bits(monkeypatch, kernel, z_periodic):
+    """The spreading by slabs of planes sums every node's terms in the order of the spreading
+    plane by plane (w = 0), whatever the width: the order is fixed by the positions alone, so a
+    run's bits do not depend on how the planes are dealt to threads. (The 3-point kernel takes
+    its own unrolled path, the 4-point kernel the general one; from one plane to the whole box.)"""
+    from solver.backends.cpu import ibm_blocks
+
+    section = {"iterations": 2, "scaling": "row_sum", "kernel": kernel}
+    runs = {}
+    for w in (0, 1, 2, 3, 5, 12):
+        monkeypatch.setattr(ibm_blocks, "slab_width", lambda nz, bn, zp, nt, _w=w: _w)
+        runs[w], _ = _run(True, section, z_periodic, x=X * 0.9 if kernel == "peskin4" else X)
+    for w in (1, 2, 3, 5, 12):
+        for a, b in zip(runs[0], runs[w]):
+            assert all(np.array_equal(p, q) for p, q in zip(a, b)), w
+    assert np.count_nonzero(runs[0][-1][3]) > 0
