@@ -10,16 +10,20 @@ startup_minutes: 2       # numba compilation (first run on a node), bed and scen
 # scaled by what the blocks changed in one run on another 2-core machine (2026-12-17, case B's
 # coupled step with each forcing in turn, medians of 40 steps at a = 3 and 8 at a = 6: x0.93 at
 # a = 3, x0.905 at a = 6; book/measured/README.md, bench.json), since that machine's own steps
-# were 2-3x slower than the development machine's.
+# were 2-3x slower than the development machine's; then by what the slabs changed (2026-12-18,
+# same machine kind: the forcing x0.77 at a = 3 and x0.82 at a = 6 in an alternating run, the
+# blocks over the point-by-point forcing 0.92 -> 0.69 and 0.96 -> 0.72 in the bench; with the
+# stored bench's shares of fluid, forcing and particles, the coupled step x0.86 at a = 3, x0.87
+# at a = 6).
 ms_per_step:
   cpu:
-    smoke: 15            # a = 3: 242-330 spheres on 60 x 30 x 60 (quick has the same grid)
-    quick: 15
-    quick_a4: 31         # case B's run (8906 steps in 306 s, 34 ms), 2026-12-16, x0.92
-    long: 15             # quick's numerics
-    steady: 15           # quick's numerics
-    steady_a4: 31        # quick_a4's numerics
-    paper: 60            # a = 6: 286 spheres on 120 x 60 x 120 (66 ms before the blocks; B+: 330, B-: 242 spheres)
+    smoke: 13            # a = 3: 242-330 spheres on 60 x 30 x 60 (quick has the same grid)
+    quick: 13
+    quick_a4: 27         # case B's run (8906 steps in 306 s, 34 ms), 2026-12-16, x0.92, x0.86
+    long: 13             # quick's numerics
+    steady: 13           # quick's numerics
+    steady_a4: 27        # quick_a4's numerics
+    paper: 52            # a = 6: 286 spheres on 120 x 60 x 120 (66 ms before the blocks, 60 before the slabs; B+: 330, B-: 242 spheres)
   cuda:                  # unmeasured (no GPU at hand yet); the issue's target for case B at the paper's settings
     smoke: 1.0
     quick: 1.0
