@@ -85,9 +85,9 @@ profiles:
     mach_max: 0.35
   steady:
     description: >
-      quick's numerics (a = 3) for the paper's minimum run length: to 200/gamma, averaging from
-      100/gamma ("averaging ... starting at t = 100/gamma until (at least) 200/gamma", Sec. IV A),
-      case B 150k steps, about 2 hours on 2 cores; the lubrication cutoff is the paper's 1.2
+      quick's numerics (a = 3) for the paper's run lengths: to 300/gamma, averaging from 100/gamma
+      ("averaging ... starting at t = 100/gamma until (at least) 200/gamma", Sec. IV A; its longest
+      runs reach 300/gamma), case B 225k steps, about 3 hours on 2 cores; the lubrication cutoff is the paper's 1.2
       lattice spacings (0.4a here) instead of 0.2a (0.6 spacings, below the resolved gap). The
       rung whose beds can become stationary; each dataset records whether they did
     a: 3.0
@@ -95,21 +95,22 @@ profiles:
     L_over_a: 20.0
     W_over_a: 10.0
     H_over_a: 20.0
-    run: 200.0
+    run: 300.0
     average_from: 100.0
     average_from_viscous: 30.0
     window_viscous: 15.0
-    samples: 2000
-    snapshots: 10
-    checkpoints: 50
+    samples: 3000
+    snapshots: 15
+    checkpoints: 75
     dtype: float64
     ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.35
     lubrication_delta_min: 1.2   # lattice spacings: the paper's 0.2a at its a = 6
   steady_a4:
     description: >
-      steady's run lengths and lubrication cutoff (1.2 spacings, 0.3a) at a = 4 (80 x 40 x 80):
-      case B about 267k steps; what resolution changes on a stationary bed
+      the paper's minimum run length (to 200/gamma, averaging from 100/gamma) and steady's
+      lubrication cutoff (1.2 spacings, 0.3a) at a = 4 (80 x 40 x 80): case B about 267k steps;
+      what resolution changes on a stationary bed
     a: 4.0
     nu: 0.1
     L_over_a: 20.0
