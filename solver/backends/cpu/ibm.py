@@ -274,6 +274,15 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
                 out_aux[L, 0] = sa
 
 
+@njit(cache=True, inline="always")
+def point_force(F, L, dV, nc):
+    """What point L spreads per unit weight: its force times its volume, F_L dV (a 3-component
+    field), or its volume dV alone (a one-component field: the row sums' spreading)."""
+    if nc == 3:
+        return F[L, 0] * dV, F[L, 1] * dV, F[L, 2] * dV
+    return dV, 0.0, 0.0
+
+
 @njit(cache=True, parallel=True, boundscheck=False)
 def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
     """field(x) += sum_L F_L dV delta(x - X_L), in parallel over chunks of CHUNK_PLANES planes
@@ -300,13 +309,7 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
             bk = kk % nz if z_periodic else kk + m - 1
             for p in range(starts[bk], starts[bk + 1]):
                 L = order[p]
-                if nc == 3:
-                    f0 = F[L, 0] * dV
-                    f1 = F[L, 1] * dV
-                    f2 = F[L, 2] * dV
-                else:
-                    f0 = dV
-                    f1 = f2 = 0.0
+                f0, f1, f2 = point_force(F, L, dV, nc)
                 _wrapped(i0[L, 0], m, nx, ii)
                 _wrapped(i0[L, 1], m, ny, jj)
                 for a in range(m):

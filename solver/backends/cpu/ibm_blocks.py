@@ -41,7 +41,7 @@ import numpy as np
 from numba import njit, prange
 
 from .fluid import CX, CY, CZ, FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row, bounce_back
-from .ibm import _dealt, delta1, interp_point, sphere_total, surface_point
+from .ibm import _dealt, delta1, interp_point, point_force, sphere_total, surface_point
 
 
 def block_size(radius: float, m: int) -> int:
@@ -196,13 +196,7 @@ def _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, s
                     a = l - lz
                     for q in range(pstart[s, lz], pstart[s, lz + 1]):
                         L = porder[s * n + q]
-                        if nc == 3:
-                            f0 = F[L, 0] * dV
-                            f1 = F[L, 1] * dV
-                            f2 = F[L, 2] * dV
-                        else:
-                            f0 = dV
-                            f1 = f2 = 0.0
+                        f0, f1, f2 = point_force(F, L, dV, nc)
                         j = oyw + i0[L, 1] - origin[s, 1]
                         while j >= ny:
                             j -= ny
@@ -306,13 +300,7 @@ def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, orde
             oyw = origin[s, 1] % ny
             for q in range(pstart[s, lzlo], pstart[s, lzhi + 1]):
                 L = porder[s * n + q]
-                if nc == 3:
-                    f0 = F[L, 0] * dV
-                    f1 = F[L, 1] * dV
-                    f2 = F[L, 2] * dV
-                else:
-                    f0 = dV
-                    f1 = f2 = 0.0
+                f0, f1, f2 = point_force(F, L, dV, nc)
                 ix = oxw + i0[L, 0] - origin[s, 0]
                 jy = oyw + i0[L, 1] - origin[s, 1]
                 kb = base + i0[L, 2] - origin[s, 2]
