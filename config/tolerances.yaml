@@ -36,9 +36,6 @@ k_star_mean:
   unsupported: >
     a quick run ends while the bed's k* still grows (k_star_drift 0.8-1.1 over the window in every
     Re 0.12 run, limit 0.25): measured 30% (B) and 11% (B2) of the paper's
-  disagrees:
-    steady:
-      B: "case B at steady (a = 3, run ended at 132/gamma0 of the planned 200 by the session's time: window 99.6-131.5/gamma0, not developed: window 32/gamma0, flux still rising +0.62 +- 0.12 over it): <k*> 2.78e-4 +- 0.80e-4 against the paper's 6.48e-4 (-57%; tolerance 15% + 2 s.e. = 40%)"
 k_star_std:
   paper: 0.35
   steady: {spread: 0.15, sigmas: 0}   # the paper's realizations differ by 1% in RMS; ours has no standard error, so the mean's spread
@@ -46,9 +43,6 @@ k_star_std:
   smoke: null
   reason: as k_star_mean
   unsupported: as k_star_mean (measured 22% and 1% of the paper's)
-  disagrees:
-    steady:
-      B: "case B at steady (a = 3, run ended at 132/gamma0 of the planned 200 by the session's time: window 99.6-131.5/gamma0, not developed: window 32/gamma0, flux still rising +0.62 +- 0.12 over it): k* std 3.12e-4 against 5.19e-4 (-40%; tolerance 15%)"
 total_k_star_mean:
   paper: 0.35
   steady: {spread: 0.15, sigmas: 2}
@@ -56,9 +50,6 @@ total_k_star_mean:
   smoke: null
   reason: as k_star_mean
   unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
-  disagrees:
-    steady:
-      B: "case B at steady (a = 3, run ended at 132/gamma0 of the planned 200 by the session's time: window 99.6-131.5/gamma0, not developed: window 32/gamma0, flux still rising +0.62 +- 0.12 over it): n_p <k*> 0.080 +- 0.023 against 0.185 (-57%; tolerance 15% + 2 s.e. = 40%)"
 total_k_star_rms:
   paper: 0.35
   steady: {spread: 0.15, sigmas: 0}
@@ -66,9 +57,6 @@ total_k_star_rms:
   smoke: null
   reason: as k_star_mean
   unsupported: as k_star_mean (measured 8-22% of the paper's)
-  disagrees:
-    steady:
-      B: "case B at steady (a = 3, run ended at 132/gamma0 of the planned 200 by the session's time: window 99.6-131.5/gamma0, not developed: window 32/gamma0, flux still rising +0.62 +- 0.12 over it): n_p k* rms 0.089 against 0.148 (-40%; tolerance 15%)"
 solids_flow_rate:
   paper: 0.30
   steady: {spread: 0.20, sigmas: 2}   # the paper's B+, B, B- fluxes 0.0348, 0.0326, 0.0395: 20% apart; plus 2 standard errors
@@ -78,6 +66,9 @@ solids_flow_rate:
     the flux follows the mobile top layer, as variable as the kinetic energy; measured at quick:
     28% (B), 38% (B+) and 51% (B-) low, from beds that have not settled (creep and entrainment of a
     fresh bed, 6.7/gamma0 into the run)
+  disagrees:
+    steady:
+      B: "case B at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: flux trend -0.07 +- 0.22, n_eff 38): phi' 0.0203 +- 0.0012 against the paper's 0.0326 (-38%; tolerance 20% + 2 s.e. = 28%); over 100-200/gamma0 (the paper's minimum) 0.0218 +- 0.0011 (-33%)"
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 z_rms:
   paper: 0.20
