@@ -32,4 +32,9 @@ properties:
     type: array
     items: {type: string}
     description: restrict the run to these cases (default every case the figures need)
+  steady_keep:
+    type: string
+    description: >
+      rule steady: a folder of compact results (book/measured/steady) whose runs stay as it has
+      them where their datasets are not among this selection's (runs too long to make again here)
 required: [profile, threads, results]

@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import grimp
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -22,16 +23,33 @@ def test_import_linter_contracts_are_kept():
     assert "0 broken" in r.stdout
 
 
-def test_an_upward_import_breaks_the_layers(tmp_path):
-    """The same contracts on a copy of the code in which the fluid imports the command line."""
-    for name in ("solver", "analysis", "pyproject.toml"):
+def _lint_planted(tmp_path, path: str, old: str, new: str) -> subprocess.CompletedProcess:
+    """The contracts on a copy of the code in which `path` has `old` replaced by `new`."""
+    for name in ("solver", "analysis", "workflow", "pyproject.toml"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / name)
-    fluid = tmp_path / "solver" / "fluid.py"
-    fluid.write_text(fluid.read_text().replace("from . import units", "from . import cli, units  # noqa"))
-    r = subprocess.run([str(Path(sys.executable).with_name("lint-imports")), "--no-cache"], cwd=tmp_path,
-                       capture_output=True, text=True, timeout=300, env={"PYTHONPATH": str(tmp_path)})
-    assert r.returncode != 0 and "solver.fluid is not allowed to import solver.cli" in r.stdout
+    planted = tmp_path / path
+    assert old in planted.read_text()
+    planted.write_text(planted.read_text().replace(old, new, 1))
+    return subprocess.run([str(Path(sys.executable).with_name("lint-imports")), "--no-cache"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=300, env={"PYTHONPATH": str(tmp_path)})
+
+
+@pytest.mark.parametrize("path, old, new, says", [
+    # the fluid imports the command line: an upward import across the solver's layers
+    ("solver/fluid.py", "from . import units", "from . import cli, units  # noqa",
+     "solver.fluid is not allowed to import solver.cli"),
+    # the workflow's plan loads the kernels (planning a DAG would compile numba)
+    ("workflow/plan.py", "from solver.errors import SceneError",
+     "from solver.errors import SceneError\nimport solver.backends.cpu.fluid  # noqa",
+     "workflow is not allowed to import solver.backends.cpu"),
+    # the solver asks the workflow
+    ("solver/units.py", "from __future__ import annotations", "from __future__ import annotations\nimport workflow.plan  # noqa",
+     "solver is not allowed to import workflow"),
+])
+def test_a_planted_violation_breaks_its_contract(tmp_path, path, old, new, says):
+    r = _lint_planted(tmp_path, path, old, new)
+    assert r.returncode != 0 and says in r.stdout, r.stdout[-2000:]
 
 
 def _cycles(graph, modules) -> list[list[str]]:
