@@ -15,13 +15,14 @@ From the case datasets of one profile (`python -m analysis steady DATASET... -o 
 """
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from solver.contract import measures
-from solver.contract.files import write_arrays
+from solver.contract.files import atomic_write, write_arrays
 
 from . import bedrun
 from .numbers import case_numbers, numbers_table, write_table
@@ -78,19 +79,51 @@ def motion_frames(ds: xr.Dataset, frames: int = 120) -> dict:
 
 
 def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None = None,
-                 motion_cases=("B",)) -> list[Path]:
-    """Every file of the module docstring for {case: dataset} into out; returns their paths."""
+                 motion_cases=("B",), keep: Path | None = None) -> list[Path]:
+    """Every file of the module docstring for {case: dataset} into out; returns their paths.
+    keep: a folder written by this function whose runs not among `datasets` stay in `out` as it
+    has them (kept_rows): runs too long to make again on one machine join the new ones."""
     out = Path(out)
     per_case = {name: case_numbers(ds) for name, ds in datasets.items()}
-    written = [write_table(numbers_table(per_case), out / "numbers.csv"),
-               write_table([run_row(ds, per_case[n], machine) for n, ds in datasets.items()], out / "runs.csv"),
-               write_table([r for n, ds in datasets.items() for r in series_rows(n, ds)], out / "series.csv"),
-               write_table([r for n, ds in datasets.items() for r in profile_rows(n, ds)], out / "profiles.csv")]
+    tables = {"numbers": numbers_table(per_case),
+              "runs": [run_row(ds, per_case[n], machine) for n, ds in datasets.items()],
+              "series": [r for n, ds in datasets.items() for r in series_rows(n, ds)],
+              "profiles": [r for n, ds in datasets.items() for r in profile_rows(n, ds)]}
+    kept = kept_rows(Path(keep), tables, set(datasets)) if keep is not None else {"cases": set()}
+    written = [write_table(kept.get(name, rows), out / f"{name}.csv") for name, rows in tables.items()]
     for name in motion_cases:
         if name in datasets:
             frames = motion_frames(datasets[name])
             written.append(write_arrays(frames, out / f"motion_{name}.npz"))
+        elif name in kept["cases"] and (Path(keep) / f"motion_{name}.npz").exists():
+            written.append(atomic_write(out / f"motion_{name}.npz",
+                                        lambda tmp, src=Path(keep) / f"motion_{name}.npz": shutil.copyfile(src, tmp)))
     return [Path(p) for p in written]
+
+
+def kept_rows(keep: Path, tables: dict[str, list[dict]], made: set[str]) -> dict:
+    """The tables of `tables` with the runs of the folder `keep` that are not in `made` joined,
+    their rows as `keep` has them (text, byte for byte): runs.csv, series.csv and profiles.csv
+    rows by case, and every numbers.csv row whose runs (`needs`) are all kept ones; a number that
+    needs kept and new runs together is made from the new ones alone, as where a run is missing.
+    Returns {table: rows, "cases": the kept cases}; the folder's columns must be today's."""
+    import csv
+
+    def read(name):
+        with open(keep / f"{name}.csv", newline="") as fh:
+            return list(csv.DictReader(fh))
+
+    old = {name: read(name) for name in tables}
+    cases = {r["case"] for r in old["runs"]} - made
+    for name, rows in tables.items():
+        if rows and old[name] and list(rows[0]) != list(old[name][0]):
+            raise ValueError(f"{keep / (name + '.csv')}: its columns are not today's; make its runs again")
+    out = {"cases": cases}
+    for name in ("runs", "series", "profiles"):
+        out[name] = [r for r in old[name] if r["case"] in cases] + tables[name]
+    stored = {(r["quantity"], r["case"]): r for r in old["numbers"] if set(r["needs"].split()) <= cases}
+    out["numbers"] = [stored.get((r["quantity"], r["case"]), r) for r in tables["numbers"]]
+    return out
 
 
 def read_csv(path) -> list[dict]:
