@@ -20,7 +20,7 @@ from pathlib import Path
 
 from . import units
 from .config.paths import CONFIG_DIR, REPO
-from .config.yamlio import read_yaml_file
+from .config.schema import validated_file
 
 ENVELOPE = CONFIG_DIR / "envelope.yaml"
 MAP_CSV = REPO / "book" / "measured" / "stability.csv"
@@ -191,7 +191,7 @@ def _plain(x):
 
 @functools.lru_cache(maxsize=4)
 def _load(path: str) -> dict:
-    return read_yaml_file(path)
+    return validated_file(Path(path), "envelope.schema.yaml")
 
 
 def load(path: Path = ENVELOPE) -> dict:

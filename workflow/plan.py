@@ -19,7 +19,6 @@ from analysis.figures import catalogue
 from solver.cases import case_profile, case_scene, get, load_cases, load_profiles, run_steps, scaled_window_steps
 from solver.config.overrides import parse_override
 from solver.config.schema import default_of, validate_structure, validated_file
-from solver.config.yamlio import read_yaml
 from solver.errors import SceneError
 from solver.scene import scene_info
 
@@ -75,7 +74,7 @@ class Plan:
         self.profile = config["profile"]
         self.results = config["results"]
         self.backend = config.get("backend") or default_of("run.backend")
-        self.costs = read_yaml((self.root / "config/costs.yaml").read_text())
+        self.costs = validated_file(self.root / "config/costs.yaml", "costs.schema.yaml")
         self.trade = validated_file(self.root / "config/trade.yaml", "trade.schema.yaml")
         self.all_cases = load_cases()
         self.cases = self._selected(config.get("cases"))

@@ -12,7 +12,8 @@ import numpy as np
 
 from ..config.paths import CALIBRATION_TABLE
 from ..config.settings import Forcing
-from ..config.yamlio import dump_yaml, read_yaml_file
+from ..config.schema import validated_file
+from ..config.yamlio import dump_yaml
 from ..contract.files import write_text
 from ..errors import SceneError
 
@@ -22,7 +23,7 @@ CAL_TOL = 2e-3  # secant tolerance of `calibrate` on a
 def load_table(path: Path = CALIBRATION_TABLE) -> list[dict]:
     if not Path(path).exists():
         return []
-    return (read_yaml_file(path) or {}).get("entries", [])
+    return validated_file(Path(path), "calibration.schema.yaml")["entries"]
 
 
 def forcing_keys(forcing: Forcing) -> dict:

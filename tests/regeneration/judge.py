@@ -12,11 +12,10 @@ from __future__ import annotations
 
 import math
 
-import yaml
-
+from solver.config.schema import validated_file
 from tests.conftest import ROOT
 
-TOL = yaml.safe_load((ROOT / "config" / "tolerances.yaml").read_text())
+TOL = validated_file(ROOT / "config" / "tolerances.yaml", "tolerances.schema.yaml")
 
 
 class Unsupported(Exception):

@@ -78,3 +78,33 @@ def test_forcing_settings_fill_from_the_schema_and_refuse_bad_values():
     with pytest.raises(SceneError, match="'particles.ibm': 'fraction' = 1.5 is out of range"):
         section_defaults("particles.ibm", {"fraction": 1.5})
     assert load_profiles()["paper"]["ibm"]["scaling"] == "row_sum"
+
+
+CONFIG_DIR = CASES.parent
+
+
+def test_every_config_file_has_a_schema_and_holds_to_it():
+    """Every config/*.yaml is validated against config/schema/<name>.schema.yaml (workflow.yaml by
+    Snakemake's validate, the others by the readers): a file without a schema would be read on trust."""
+    for path in sorted(CONFIG_DIR.glob("*.yaml")):
+        schema = CONFIG_DIR / "schema" / f"{path.stem}.schema.yaml"
+        assert schema.exists(), f"{path.name} has no schema"
+        data = validated_file(path, schema.name) if path.stem not in ("profiles", "cases") else None
+        assert path.stem in ("profiles", "cases") or data  # these two are read (and checked) by solver.cases
+
+
+@pytest.mark.parametrize("name, old, new, says", [
+    ("costs", "margin: 2.0", "margin: 0.5", "'margin' = 0.5"),
+    ("tolerances", "  quick: 0.10\n", "  quick: -0.10\n", "'Re.quick'"),
+    ("calibration", "- kernel: roma3\n", "- kernel: roma5\n", "'entries.0.kernel' = 'roma5'"),
+    ("envelope", "resolved_gap:", "resolved_gaps:", "resolved_gaps"),
+    ("paper_numbers", "  B: 0.0326\n", "  B: fast\n", "'figure8_solids_flow_rate_per_width_gamma0_a2.B' must be of type number"),
+])
+def test_a_wrong_value_in_a_config_file_is_refused_by_name(tmp_path, name, old, new, says):
+    text = (CONFIG_DIR / f"{name}.yaml").read_text()
+    assert old in text
+    bad = tmp_path / f"{name}.yaml"
+    bad.write_text(text.replace(old, new, 1))
+    with pytest.raises(SceneError) as err:
+        validated_file(bad, f"{name}.schema.yaml")
+    assert says in str(err.value) and f"{name}.yaml" in str(err.value)
