@@ -9,7 +9,9 @@ collisions and lubrication of a few steps: 1e-12 in positions and velocities (me
 1e-17 and 1e-18)."""
 import numpy as np
 import pytest
+from numba import cuda
 
+from solver.backends.cuda.fluid import wrap
 from solver.config.settings import Forcing
 from solver.coupling.stepper import Stepper
 from solver.fluid import Fluid
@@ -130,3 +132,22 @@ def test_the_bench_measures_on_the_cuda_backend():
 
     assert bench.device_bandwidth(get_backend("cuda"), nbytes=8 * 2048, repeats=1) > 0
     assert bench.fluid_mlups("float64", (6, 5, 7), "cuda", steps=3, warmup=1) > 0
+
+
+@cuda.jit
+def _apply_wrap(i, n, out):
+    k = cuda.grid(1)
+    if k < i.shape[0]:
+        out[k] = wrap(i[k], n)
+
+
+def test_the_periodic_wrap_is_the_modulo_over_the_range_it_serves():
+    """wrap(i, n) replaces i % n in every neighbour and support access: equal to it for every
+    index from one period below to one period above (a lattice neighbour is one node out, a
+    support node at most the sphere's radius plus two nodes, and sphere centres are wrapped into
+    the box each step: solver/particles/spheres.py), on grids of odd and even size."""
+    for n in (1, 4, 7, 120):
+        i = np.arange(-n, 2 * n, dtype=np.int64)
+        out = np.zeros_like(i)
+        _apply_wrap[(i.size + 63) // 64, 64](i, n, out)
+        np.testing.assert_array_equal(out, i % n)

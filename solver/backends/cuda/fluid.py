@@ -20,6 +20,13 @@ Q = 19
 
 
 @cuda.jit(device=True)
+def wrap(i, n):
+    """i mod n for -n <= i < 2n (a neighbour, or a support node, at most one period out) without
+    a branch or the 64-bit integer division of `%` (tens of instructions per access on a GPU)."""
+    return i + n * (int(i < 0) - int(i >= n))
+
+
+@cuda.jit(device=True)
 def cell(i, nx, ny):
     """(x, y, z) of flat cell index i, x fastest (the storage order)."""
     return i % nx, (i // nx) % ny, i // (nx * ny)
@@ -32,14 +39,14 @@ def pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty):
     zs = z - CZ[q]
     if zs < 0 or zs >= nz:
         if z_periodic:
-            zs = zs % nz
+            zs = wrap(zs, nz)
         else:
             if zs < 0:
                 corr = 6.0 * W[q] * (FCX[q] * ubx + FCY[q] * uby)
             else:
                 corr = 6.0 * W[q] * (FCX[q] * utx + FCY[q] * uty)
             return h[OPP[q], z, y, x] + corr
-    return h[q, zs, (y - CY[q]) % ny, (x - CX[q]) % nx]
+    return h[q, zs, wrap(y - CY[q], ny), wrap(x - CX[q], nx)]
 
 
 @cuda.jit(device=True)

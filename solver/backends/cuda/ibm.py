@@ -13,7 +13,7 @@ import math
 
 from numba import cuda, float64
 
-from .fluid import cell, pulled
+from .fluid import cell, pulled, wrap
 
 
 @cuda.jit(device=True)
@@ -38,7 +38,7 @@ def delta1(r, kind):
 def plane(k, nz, z_periodic):
     """Plane index of support plane k, or -1 beyond a wall."""
     if z_periodic:
-        return k % nz
+        return wrap(k, nz)
     if k < 0 or k >= nz:
         return -1
     return k
@@ -109,9 +109,9 @@ def mark_supports(i0, m, z_periodic, mask):
         if k < 0:
             continue
         for b in range(m):
-            j = (i0[L, 1] + b) % ny
+            j = wrap(i0[L, 1] + b, ny)
             for c in range(m):
-                mask[k, j, (i0[L, 0] + c) % nx] = 1
+                mask[k, j, wrap(i0[L, 0] + c, nx)] = 1
 
 
 @cuda.jit
@@ -152,10 +152,10 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
         if k < 0:
             continue
         for b in range(m):
-            j = (i0[L, 1] + b) % ny
+            j = wrap(i0[L, 1] + b, ny)
             wzy = wts[L, 2, a] * wts[L, 1, b]
             for c in range(m):
-                i = (i0[L, 0] + c) % nx
+                i = wrap(i0[L, 0] + c, nx)
                 d = wzy * wts[L, 0, c]
                 s0 += d * u[0, k, j, i]
                 s1 += d * u[1, k, j, i]
@@ -192,10 +192,10 @@ def spread(F, dV, i0, wts, z_periodic, field):
         if k < 0:
             continue
         for b in range(m):
-            j = (i0[L, 1] + b) % ny
+            j = wrap(i0[L, 1] + b, ny)
             wzy = wts[L, 2, a] * wts[L, 1, b]
             for c in range(m):
-                i = (i0[L, 0] + c) % nx
+                i = wrap(i0[L, 0] + c, nx)
                 d = wzy * wts[L, 0, c]
                 cuda.atomic.add(field, (0, k, j, i), d * f0)
                 if nc == 3:
