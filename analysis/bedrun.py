@@ -29,8 +29,15 @@ def window(ds: xr.Dataset, start=None, end=None) -> xr.DataArray:
 
 def shear_numbers(ds: xr.Dataset, win=None) -> dict:
     """gamma0, Re and theta over the window, as the run's summary computes them (the fit range
-    is the scene's diagnostics.fit_above_bed / fit_below_top; solver/contract/measures.py)."""
-    s = measures.shear_numbers(ds, window(ds) if win is None else win)
+    is the scene's diagnostics.fit_above_bed / fit_below_top; solver/contract/measures.py): over
+    the averaging window, the values the run stored; over another window, fitted there."""
+    if win is None and "gamma0" in ds and "shear_fit_z" in ds.attrs:
+        # what the run stored from the same function over the same window (solver/run/dataset.py:
+        # bed_results), read rather than fitted again
+        s = {"gamma0": float(ds.gamma0), "Re": float(ds.Re), "theta": float(ds.theta),
+             "fit_z": tuple(float(z) for z in np.atleast_1d(ds.attrs["shear_fit_z"]))}
+    else:
+        s = measures.shear_numbers(ds, window(ds) if win is None else win)
     if not np.isfinite(s["gamma0"]):
         raise ValueError(f"no shear rate measurable in the fit range z = {s['fit_z'][0]:g} to {s['fit_z'][1]:g}")
     return s

@@ -57,6 +57,20 @@ def test_shear_numbers_from_the_linear_part_above_the_bed():
         measures.fit_slope(ds.z, ds.ux_interstitial[0], 100, 200)
 
 
+def test_shear_numbers_are_what_the_run_stored_over_its_window():
+    """A run stores gamma0, Re and theta from the same function over the same window
+    (solver/run/dataset.py: bed_results); analysis reads them and fits only over another window."""
+    ds = synthetic(gamma=1.5e-3)
+    fitted = measures.shear_numbers(ds)
+    for k in ("gamma0", "Re", "theta"):
+        ds[k] = fitted[k]
+    ds.attrs["shear_fit_z"] = list(fitted["fit_z"])
+    assert bedrun.shear_numbers(ds) == fitted
+    ds["gamma0"] = 2e-3  # a stored value that differs from the fit shows which one is read
+    assert bedrun.shear_numbers(ds)["gamma0"] == 2e-3
+    assert bedrun.shear_numbers(ds, bedrun.window(ds))["gamma0"] == pytest.approx(1.5e-3, rel=1e-9)
+
+
 def test_bed_height_roughness_and_kinetic_energy():
     ds = synthetic()
     r = bedrun.bed_height_roughness(ds)
