@@ -75,42 +75,50 @@ def _check_outputs(outputs: dict, inputs: list, replace: bool = False) -> None:
 
 
 def cmd_run(args) -> int:
-    from .contract.files import output_lock
     from .scene import load_scene
 
-    scene = args.scene if isinstance(args.scene, dict) else load_scene(args.scene, args.set + _backend_set(args))
+    scene = load_scene(args.scene, args.set + _backend_set(args))
+    inputs = [args.scene] if Path(args.scene).is_file() else []
+    return run_to_file(scene, Path(args.output), checkpoint=args.checkpoint, inputs=inputs, replace=args.force,
+                       budget=args.time_budget, progress=not args.no_progress,
+                       resume_other_code=args.resume_other_code)
+
+
+def run_to_file(scene: dict, out: Path, *, checkpoint: str | None = None, inputs=(), replace: bool = False,
+                budget: float | None = None, progress: bool = True, resume_other_code: bool = False,
+                attrs: dict | None = None) -> int:
+    """Run a validated scene into the dataset `out` (atomically, under its lock), checkpointing
+    where the scene says (to `checkpoint`, default OUT.ckpt) and stopping at a checkpoint once
+    `budget` seconds have passed; attrs join the dataset's. The exit code of `run` and `case`."""
+    from .contract.files import output_lock
+
     _print_warnings(scene)
-    out = Path(args.output)
-    if args.checkpoint and not scene["checkpoint"]["interval"]:
-        raise SceneError(f"--checkpoint {args.checkpoint}: the scene writes no checkpoints (checkpoint.interval = 0); "
+    if checkpoint and not scene["checkpoint"]["interval"]:
+        raise SceneError(f"--checkpoint {checkpoint}: the scene writes no checkpoints (checkpoint.interval = 0); "
                          f"set --set checkpoint.interval=STEPS")
-    cp = args.checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
-    inputs = [args.scene] if isinstance(args.scene, str) and Path(args.scene).is_file() else []
-    inputs += [p["bed"]["path"]] if (p := scene.get("particles")) and p.get("bed") else []
-    _check_outputs({"-o/--output": out, **({"--checkpoint": Path(cp)} if cp else {})}, inputs,
-                   replace=getattr(args, "force", False))
-    budget = getattr(args, "time_budget", None)
+    cp = checkpoint or (str(out) + ".ckpt" if scene["checkpoint"]["interval"] else None)
+    inputs = list(inputs) + ([p["bed"]["path"]] if (p := scene.get("particles")) and p.get("bed") else [])
+    _check_outputs({"-o/--output": out, **({"--checkpoint": Path(cp)} if cp else {})}, inputs, replace=replace)
     if budget is not None and not budget >= 0:
         raise SceneError(f"--time-budget {budget}: allowed: seconds >= 0")
     if budget is not None and not cp:
         raise SceneError("--time-budget needs checkpoints: set checkpoint.interval (or --checkpoint)")
     try:
         with output_lock(out):
-            return _run_and_write(args, scene, out, cp, budget)
+            return _run_and_write(scene, out, cp, budget, progress, resume_other_code, attrs or {})
     except BlockingIOError:
         raise SceneError(f"-o/--output {out}: another run is writing it (it holds {out}.lock)") from None
 
 
-def _run_and_write(args, scene, out, cp, budget) -> int:
+def _run_and_write(scene, out, cp, budget, progress, resume_other_code, attrs) -> int:
     from .contract.files import write_netcdf
     from .errors import InstabilityError, TimeBudgetExhausted
     from .run.checkpoint import remove
     from .run.loop import run_scene
 
     try:
-        ds = run_scene(scene, progress=not args.no_progress, checkpoint_path=cp,
-                       deadline=None if budget is None else STARTED + budget,
-                       resume_other_code=getattr(args, "resume_other_code", False))
+        ds = run_scene(scene, progress=progress, checkpoint_path=cp,
+                       deadline=None if budget is None else STARTED + budget, resume_other_code=resume_other_code)
     except TimeBudgetExhausted as exc:
         print(f"stopped: {exc}; run the same command again to resume", file=sys.stderr)
         return 3
@@ -121,7 +129,7 @@ def _run_and_write(args, scene, out, cp, budget) -> int:
         else:
             print(f"error: {exc}", file=sys.stderr)
         return 1
-    ds.attrs.update(getattr(args, "attrs", {}))
+    ds.attrs.update(attrs)
     write_netcdf(ds, out)
     remove(cp)
     print(f"wrote {out} ({ds.attrs['steps_done']} steps, {float(ds['mlups']):.1f} MLUPS)")
@@ -173,12 +181,12 @@ def cmd_case(args) -> int:
     if args.print_scene:
         print(dump_scene(scene), end="")
         return 0
-    args.scene, args.checkpoint = scene, None
-    args.attrs = {"case": case.get("same_as", args.case), "profile": args.profile, "bed": bed,
-                  "theta_target": case["theta"], "Re_target": case["Re"]}
+    attrs = {"case": case.get("same_as", args.case), "profile": args.profile, "bed": bed,
+             "theta_target": case["theta"], "Re_target": case["Re"]}
     if args.lengths_of:
-        args.attrs["lengths_of"] = args.lengths_of
-    return cmd_run(args)
+        attrs["lengths_of"] = args.lengths_of
+    return run_to_file(scene, Path(out), replace=args.force, budget=args.time_budget, progress=not args.no_progress,
+                       resume_other_code=args.resume_other_code, attrs=attrs)
 
 
 def cmd_check(args) -> int:
