@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import functools
 import fcntl
 import json
 import os
@@ -31,8 +32,17 @@ def git_revision() -> str:
         return "unknown"
 
 
+@functools.lru_cache(maxsize=1)
+def _provenance() -> tuple:
+    return __version__, git_revision(), machine()
+
+
 def provenance() -> dict:
-    return {"solver_version": __version__, "git_revision": git_revision(), "machine": machine()}
+    """The solver's version, the git revision and the machine, as the process first saw them: a
+    run asks before its first step (solver/run/loop.py), so that a commit made while it runs does
+    not stamp its dataset (case B2 at steady recorded the revision of its last hour's commit)."""
+    version, rev, where = _provenance()
+    return {"solver_version": version, "git_revision": rev, "machine": where}
 
 
 def machine() -> str:

@@ -17,6 +17,7 @@ import xarray as xr
 from tqdm.auto import tqdm
 
 from ..coupling.stepper import Stepper
+from ..contract.files import provenance
 from ..errors import InstabilityError, TimeBudgetExhausted
 from ..scene import scene_info
 from . import checkpoint as ckpt
@@ -56,9 +57,11 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
     abort = scene["limits"]["mach_abort"]
     snap = scene["diagnostics"]["snapshot_interval"]
     cp_every = scene["checkpoint"]["interval"] if checkpoint_path else 0
+    # the code that runs is the code loaded now: its revision (the dataset's provenance) and its
+    # hash (the checkpoints') are taken before the first step, so that sources edited or committed
+    # during a run stamp neither
+    provenance()
     if cp_every:
-        # the code that runs is the code loaded now: its hash is taken before the first step, not at
-        # the first checkpoint, so that sources edited during a run do not stamp its checkpoints
         ckpt.source_hash()
     gamma = scene["run"]["shear_rate_nominal"]
     rec = Recorder(step, scene)
