@@ -33,6 +33,9 @@ k_star_mean:
   quick: null
   smoke: null
   reason: 15% between bed realizations (Fig. 6), twice for two runs
+  disagrees:
+    steady:
+      B2: "case B2 at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: k* trend -0.20 +- 0.45, flux trend +0.02 +- 0.29, n_eff 58 and 27): <k*> 3.23e-4 +- 0.38e-4 against the paper's 5.52e-4 (-41%; tolerance 15% + 2 s.e. = 29%); case B at the same rung 4.87e-4 +- 0.56e-4 (-25%): our two realizations differ by 34% (B2/B 0.66), the paper's by 15% (0.85)"
   unsupported: >
     a quick run ends while the bed's k* still grows (k_star_drift 0.8-1.1 over the window in every
     Re 0.12 run, limit 0.25): measured 30% (B) and 11% (B2) of the paper's
@@ -42,6 +45,9 @@ k_star_std:
   quick: null
   smoke: null
   reason: as k_star_mean
+  disagrees:
+    steady:
+      B2: "case B2 at steady (a = 3, window 100-300/gamma0, developed): RMS of k* 3.21e-4 against the paper's 5.13e-4 (-37%; tolerance 15%); case B 4.53e-4 (-13%)"
   unsupported: as k_star_mean (measured 22% and 1% of the paper's)
 total_k_star_mean:
   paper: 0.35
