@@ -132,12 +132,9 @@ class Plan:
                 + list(ANALYSIS_CONFIG))
 
     # --- runs ------------------------------------------------------------------------------------
+    @functools.lru_cache(maxsize=None)
     def run(self, profile: str, name: str) -> Run:
         """The job of the dataset {profile}/cases/{name}.nc."""
-        return self._run(profile, name)
-
-    @functools.lru_cache(maxsize=None)
-    def _run(self, profile: str, name: str) -> Run:
         case, _, variant = name.partition(VARIANT_SEP)
         get(case, self.all_cases, "case")
         spec = get(variant, self.trade["variants"], "trade variant") if variant else {}

@@ -89,8 +89,7 @@ def test_every_config_file_has_a_schema_and_holds_to_it():
     for path in sorted(CONFIG_DIR.glob("*.yaml")):
         schema = CONFIG_DIR / "schema" / f"{path.stem}.schema.yaml"
         assert schema.exists(), f"{path.name} has no schema"
-        data = validated_file(path, schema.name) if path.stem not in ("profiles", "cases") else None
-        assert path.stem in ("profiles", "cases") or data  # these two are read (and checked) by solver.cases
+        assert validated_file(path, schema.name)
 
 
 @pytest.mark.parametrize("name, old, new, says", [
