@@ -12,15 +12,16 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-import yaml
 
+from solver.config.catalogue import load_cases, shields_sweeps
+from solver.config.paths import CASES, CONFIG_DIR
+from solver.config.schema import validated_file
 from solver.contract import measures
 from solver.contract.files import write_csv
 
 from . import bedrun, onset, settings
 
-PAPER = Path(__file__).resolve().parent.parent / "config" / "paper_numbers.yaml"
-CASES = Path(__file__).resolve().parent.parent / "config" / "cases.yaml"  # names the members of each sweep
+PAPER = CONFIG_DIR / "paper_numbers.yaml"
 
 
 def case_numbers(ds: xr.Dataset) -> dict:
@@ -105,31 +106,16 @@ def _developed(per_case: dict, names) -> str:
     return f"no: {len(bad)} of {len(runs)} runs ({', '.join(bad)})"
 
 
-def sweeps(per_case: dict) -> dict:
-    """The Shields sweeps of the run: the sweep cases (names S_..., Fig. 14, and R_..., Fig. 15)
-    grouped by target Re and density ratio, {(Re, density ratio): [case, ...]}, each with at
-    least three Shields numbers."""
-    groups = {}
-    for name, d in per_case.items():
-        if name.startswith(("S_", "R_")) and d.get("Re_target") is not None:
-            groups.setdefault((float(d["Re_target"]), float(d["density_ratio"])), []).append(name)
-    return {k: sorted(v, key=lambda n: per_case[n]["theta_target"]) for k, v in sorted(groups.items()) if len(v) >= 3}
-
-
-def case_names(cases_path: Path = CASES) -> list[str]:
-    """The names of the catalogue's cases (config/cases.yaml), in its order."""
-    return list(yaml.safe_load(Path(cases_path).read_text())["cases"])
-
-
-def sweep_members(name: str, all_cases) -> list[str]:
-    """Every case of config/cases.yaml in the sweep that `name` belongs to, by the catalogue's
-    naming: S_Re<Re>_rr<rho>_th<theta> (Fig. 14) share all but the theta, R_th<theta>_Re<Re>
-    (Fig. 15) share the Re."""
-    if name.startswith("S_"):
-        prefix = name[:name.rindex("_th") + 3]
-        return [n for n in all_cases if n.startswith(prefix)]
-    suffix = name[name.rindex("_Re"):]
-    return [n for n in all_cases if n.startswith("R_") and n.endswith(suffix)]
+def sweeps(per_case: dict, cases_path: Path = CASES) -> dict:
+    """The Shields sweeps of the run (config/cases.yaml `sweeps` that vary theta, Figs. 14 and
+    15) by (Re, density ratio): {(Re, density ratio): [case, ...]}, their members that are in
+    the run, in increasing theta, for each sweep with at least three of them run."""
+    out = {}
+    for key, sw in sorted(shields_sweeps(cases_path).items()):
+        run = [n for n in sw.cases if n in per_case]
+        if len(run) >= 3:
+            out[key] = run
+    return out
 
 
 def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
@@ -137,10 +123,10 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
     a sweep some of whose runs are not in the run is reported with them as `missing` and no
     interval (an onset read off part of a sweep would be an artefact of what ran)."""
     cfg = settings.load()["onset"]
-    all_cases = case_names(cases_path)
+    declared = shields_sweeps(cases_path)
     out = {}
-    for key, names in sweeps(per_case).items():
-        missing = sorted(set().union(*(sweep_members(n, all_cases) for n in names)) - set(per_case))
+    for key, names in sweeps(per_case, cases_path).items():
+        missing = sorted(set(declared[key].cases) - set(per_case))
         if missing:
             out[key] = {"low": None, "high": None, "missing": missing, "cases": names, "n": len(names)}
             continue
@@ -166,10 +152,9 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
 def with_aliases(per_case: dict, cases_path: Path = CASES) -> dict:
     """The per-case numbers under every catalogue name too: a case `same_as` another is that run
     (S_Re0p12_rr4_th0p1 is case A's run, under A's dataset), so a sweep finds it by its own name."""
-    cases = yaml.safe_load(Path(cases_path).read_text())["cases"]
     out = dict(per_case)
-    for name, c in cases.items():
-        target = (c or {}).get("same_as")
+    for name, c in load_cases(cases_path).items():
+        target = c.get("same_as")
         if target in per_case and name not in out:
             out[name] = per_case[target]
     return out
@@ -179,7 +164,7 @@ def numbers_table(per_case: dict, paper_path: Path = PAPER, cases_path: Path = C
     """Rows for every published number we can regenerate from the per-case numbers, each with
     whether the runs behind it were developed (ours) and a note."""
     per_case = with_aliases(per_case, cases_path)
-    P = yaml.safe_load(Path(paper_path).read_text())
+    P = validated_file(Path(paper_path), "paper_numbers.schema.yaml")
     rows = []
     get = lambda c, k: per_case.get(c, {}).get(k)  # noqa: E731
     dev = lambda *names: _developed(per_case, names)  # noqa: E731
@@ -230,8 +215,8 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
     depend on what ran."""
     cfg = settings.load()["onset"]
     found = onset_intervals(per_case, cases_path)
+    declared = shields_sweeps(cases_path)
     keys = sorted(set(found) | {(0.12, 4.0)})
-    all_cases = case_names(cases_path)
     rows = []
     for key in keys:
         r = found.get(key, {})
@@ -252,9 +237,10 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
             note = (f"threshold {cfg['flux_threshold']:g} (ours), noise floor {r['noise_floor']:.2g}"
                     f"{'' if r['resolved'] else ' (above the threshold: unresolved)'}; {sure}; {r['n']} runs; "
                     + _sensitivity(r))
-        src = "abstract, Sec. IV C (Fig. 14)" if key[0] in (0.04, 0.12, 0.37) else "Sec. IV C (Fig. 15: no clear trend with Re)"
+        src = ("abstract, Sec. IV C (Fig. 14)" if declared[key].figure == 14
+               else "Sec. IV C (Fig. 15: no clear trend with Re)")
         d = _developed(per_case, r.get("cases", []))
-        needs = sorted(set(r.get("cases", [])) | set(r.get("missing", []))) or _sweep_of(key, all_cases)
+        needs = sorted(set(r.get("cases", [])) | set(r.get("missing", []))) or list(declared[key].cases)
         rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note, needs=needs))
         rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note, needs=needs))
     return rows
@@ -274,12 +260,6 @@ def _sensitivity(r: dict) -> str:
     return "; ".join(parts)
 
 
-def _sweep_of(key, all_cases) -> list[str]:
-    """The catalogue's Fig. 14 sweep at (Re, density ratio) = key, by its naming S_Re<Re>_rr<rho>_."""
-    prefix = f"S_Re{key[0]:g}_rr{key[1]:g}_".replace(".", "p")
-    return [n for n in all_cases if n.startswith(prefix)]
-
-
 def exceedance_rows(per_case: dict, forces: dict, cases_path: Path = CASES) -> list[dict]:
     """P(F_z* > 1) against the paper's statements: "the chance of F_hz* > 1 is practically zero
     for theta <= 0.1 and gets significant for theta >= 0.15. The horizontal force probability
@@ -289,7 +269,8 @@ def exceedance_rows(per_case: dict, forces: dict, cases_path: Path = CASES) -> l
     P(F_x* > 1) at theta >= 0.1 (paper: significant / non-zero, at or above it). The paper column
     holds the bound; the note says whether ours keeps to the statement."""
     eps = settings.load()["exceedance"]["practically_zero"]
-    names = [n for n in per_case if n.startswith("S_Re0p12_rr4_") and per_case[n].get("theta_target") is not None]
+    sweep = list(shields_sweeps(cases_path)[(0.12, 4.0)].cases)
+    names = [n for n in sweep if n in per_case and per_case[n].get("theta_target") is not None]
     th = lambda n: per_case[n]["theta_target"]  # noqa: E731
     def pick(cond, key, agg):
         vals = [per_case[n][key] for n in names if cond(th(n)) and math.isfinite(per_case[n].get(key, math.nan))]
@@ -298,7 +279,6 @@ def exceedance_rows(per_case: dict, forces: dict, cases_path: Path = CASES) -> l
              ("P_Fz_gt_1_min_theta_ge_0p15", lambda t: t >= 0.15 - 1e-9, "P_Fz_gt_1", min, "at or above", forces["P_Fz_star_gt_1"]),
              ("P_Fx_gt_1_min_theta_ge_0p1", lambda t: t >= 0.1 - 1e-9, "P_Fx_gt_1", min, "at or above", forces["P_Fx_star_gt_1"])]
     rows = []
-    sweep = _sweep_of((0.12, 4.0), case_names(cases_path))
     for q, cond, key, agg, side, statement in specs:
         v = pick(cond, key, agg)
         keeps = "" if v is None else ("keeps to it" if (v < eps if side == "below" else v >= eps) else "does NOT keep to it")

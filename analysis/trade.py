@@ -7,8 +7,8 @@ import math
 from pathlib import Path
 
 import xarray as xr
-import yaml
 
+from solver.config.schema import validated_file
 from solver.contract.measures import scene_of
 
 from .numbers import PAPER, case_numbers
@@ -19,7 +19,7 @@ OBSERVABLES = ("Re", "theta", "k_star_mean", "bed_height", "solids_flow_rate")
 def paper_values(case: str, paper_path: Path = PAPER) -> dict:
     """The paper's numbers of the case for the observables it publishes (None where it does not:
     the bed height is drawn in Fig. 5, not stated)."""
-    P = yaml.safe_load(Path(paper_path).read_text())
+    P = validated_file(Path(paper_path), "paper_numbers.schema.yaml")
     c = P["cases"].get(case, {})
     return {"Re": c.get("Re"), "theta": c.get("theta"),
             "k_star_mean": (P["figure6_kinetic_energy"].get(case) or {}).get("mean"),

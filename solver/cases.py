@@ -19,46 +19,8 @@ import copy
 import math
 from pathlib import Path
 
-from .config.paths import CASES, PROFILES
-from .config.schema import default_of, fill_defaults, load_schema, validated_file
+from .config.catalogue import PHYSICS_KEYS, load_cases, load_profiles  # noqa: F401  (the config readers, re-exported)
 from .errors import SceneError
-
-# case keys whose default is the scene schema's (the paper's values are the scene defaults)
-PHYSICS_KEYS = {"density_ratio": "particles.density_ratio", "restitution": "particles.collisions.restitution",
-                "friction": "particles.collisions.friction", "eps": "particles.lubrication.eps",
-                "delta": "particles.lubrication.delta"}
-
-
-def load_cases(path: Path = CASES) -> dict:
-    """Every case with its defaults filled in (cases.yaml `defaults`, then the scene schema's for
-    PHYSICS_KEYS); `same_as` entries resolve to their case's settings."""
-    data = validated_file(Path(path), "cases.schema.yaml")
-    physics = {k: default_of(dotted) for k, dotted in PHYSICS_KEYS.items()}
-    out = {}
-    for name, c in data["cases"].items():
-        base = c
-        if "same_as" in c:
-            if c["same_as"] not in data["cases"]:
-                raise SceneError(f"cases.yaml: '{name}.same_as' = {c['same_as']!r} is not a case")
-            base = data["cases"][c["same_as"]]
-        merged = {**physics, **copy.deepcopy(data["defaults"]), **base, "name": name}
-        if "same_as" in c:
-            merged["same_as"] = c["same_as"]
-        for key in ("theta", "Re"):
-            if key not in merged:
-                raise SceneError(f"cases.yaml: case {name!r} has no '{key}'")
-        out[name] = merged
-    return out
-
-
-def load_profiles(path: Path = PROFILES) -> dict:
-    """Every profile, with the profiles schema's own defaults (snapshots, checkpoints) filled;
-    the keys that are scene keys (ibm, dtype, mach_max) stay as given, so that the scene schema
-    fills what a profile leaves out."""
-    profiles = validated_file(Path(path), "profiles.schema.yaml")["profiles"]
-    sub = load_schema("profiles.schema.yaml")["properties"]["profiles"]["additionalProperties"]
-    return {name: fill_defaults(copy.deepcopy(p), sub) for name, p in profiles.items()}
-
 
 def get(name: str, table: dict, what: str):
     if name not in table:

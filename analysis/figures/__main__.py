@@ -2,7 +2,7 @@
 import argparse
 import sys
 
-from . import FIGURES
+from . import FIGURES, catalogue
 
 
 def main(argv=None) -> int:
@@ -13,7 +13,7 @@ def main(argv=None) -> int:
     args = p.parse_intermixed_args(argv)
     paths = dict(s.split("=", 1) for s in args.inputs)
     mod = FIGURES[args.number]
-    missing = [c for c in mod.CASES if c not in paths]
+    missing = [c for c in catalogue()[args.number].cases if c not in paths]
     if missing:
         print(f"error: figure {args.number} needs datasets of {', '.join(missing)}", file=sys.stderr)
         return 2

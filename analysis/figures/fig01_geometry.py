@@ -1,11 +1,10 @@
 """Fig. 1 of Derksen (2011): Flow geometry and coordinate system: spheres on the flat bottom wall, sheared by the upper wall moving in x."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
-import yaml
 from matplotlib.patches import Circle, Rectangle
+
+from solver.config.catalogue import load_profiles
 
 from .common import save, plt as _plt
 
@@ -32,7 +31,7 @@ def illustrative_spheres(L: float, z_lo: float, z_hi: float, n: int, seed: int =
 
 def make(paths: dict, prefix) -> None:
     plt = _plt()
-    prof = yaml.safe_load((Path(__file__).resolve().parents[2] / CONFIG[0]).read_text())["profiles"]["paper"]
+    prof = load_profiles()["paper"]
     L, H = prof["L_over_a"], prof["H_over_a"]
     fig, ax = plt.subplots(figsize=(5.5, 4.6))
     ax.add_patch(Rectangle((0, 0), L, H, fill=False, lw=1))

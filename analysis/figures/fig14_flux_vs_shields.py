@@ -2,10 +2,12 @@
 each Re, bottom: Re 0.12 at density ratios 4 and 3."""
 from __future__ import annotations
 
+from . import catalogue
 from .common import open_cases, save, sweep_panel, sweep_points, plt as _plt
 
 NUMBER = 14
-CASES = ['S_Re0p04_rr4_th0p05', 'S_Re0p04_rr4_th0p1', 'S_Re0p04_rr4_th0p15', 'S_Re0p04_rr4_th0p2', 'S_Re0p04_rr4_th0p3', 'S_Re0p04_rr4_th0p42', 'S_Re0p04_rr4_th0p64', 'S_Re0p04_rr4_th0p8', 'S_Re0p12_rr4_th0p05', 'S_Re0p12_rr4_th0p1', 'S_Re0p12_rr4_th0p15', 'S_Re0p12_rr4_th0p2', 'S_Re0p12_rr4_th0p3', 'S_Re0p12_rr4_th0p42', 'S_Re0p12_rr4_th0p64', 'S_Re0p12_rr4_th0p8', 'S_Re0p37_rr4_th0p05', 'S_Re0p37_rr4_th0p1', 'S_Re0p37_rr4_th0p15', 'S_Re0p37_rr4_th0p2', 'S_Re0p37_rr4_th0p3', 'S_Re0p37_rr4_th0p42', 'S_Re0p37_rr4_th0p64', 'S_Re0p37_rr4_th0p8', 'S_Re0p12_rr3_th0p05', 'S_Re0p12_rr3_th0p1', 'S_Re0p12_rr3_th0p15', 'S_Re0p12_rr3_th0p2', 'S_Re0p12_rr3_th0p3', 'S_Re0p12_rr3_th0p42', 'S_Re0p12_rr3_th0p64', 'S_Re0p12_rr3_th0p8']
+CASES = []
+SWEEPS = ['shields_Re0p04_rr4', 'shields_Re0p12_rr4', 'shields_Re0p37_rr4', 'shields_Re0p12_rr3']  # config/cases.yaml: their members are this figure's cases
 PAPER_CAPTION = "Averaged volumetric flux per unit lateral width of solids ϕ' as a function of the Shields number θ . Top: for $\\frac{\\rho_p}{\\rho} = 4.0$ and various Re ; bottom: for $Re = 0.12$ and $\\frac{\\rho_p}{\\rho} = 4.0$ and 3.0 . Note the different vertical scales in the two panels."  # verbatim, the paper's
 NOTE = "The sweep grid (theta 0.05-0.8, Re about 0.04, 0.12, 0.37) is read off the paper's figure, ours. Linear axes, as the paper's panels with their different vertical scales; error bars: 2 standard errors of each run's mean (ours); dashed: our mobility threshold; grey band: the paper's 0.10 < theta_c < 0.15."  # ours: what we draw and what the paper does not state
 PAPER_INTERVAL = (0.10, 0.15)  # "0.10 < theta_c < 0.15" (Sec. IV C)
@@ -13,7 +15,7 @@ PAPER_INTERVAL = (0.10, 0.15)  # "0.10 < theta_c < 0.15" (Sec. IV C)
 
 def make(paths: dict, prefix) -> None:
     plt = _plt()
-    data = open_cases({c: paths[c] for c in CASES})
+    data = open_cases({c: paths[c] for c in catalogue()[NUMBER].cases})
     rr = lambda ds: float(ds.attrs["density_ratio"])  # noqa: E731
     top = {n: ds for n, ds in data.items() if rr(ds) == 4.0}
     bottom = {n: ds for n, ds in data.items() if abs(float(ds.attrs["Re_target"]) - 0.12) < 1e-9}

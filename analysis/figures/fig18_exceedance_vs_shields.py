@@ -2,17 +2,19 @@
 from __future__ import annotations
 
 from .. import bedrun
+from . import catalogue
 from .common import open_cases, save, plt as _plt
 
 NUMBER = 18
-CASES = ['S_Re0p12_rr4_th0p05', 'S_Re0p12_rr4_th0p1', 'S_Re0p12_rr4_th0p15', 'S_Re0p12_rr4_th0p2', 'S_Re0p12_rr4_th0p3', 'S_Re0p12_rr4_th0p42', 'S_Re0p12_rr4_th0p64', 'S_Re0p12_rr4_th0p8']
+CASES = []
+SWEEPS = ['shields_Re0p12_rr4']  # config/cases.yaml: their members are this figure's cases
 PAPER_CAPTION = 'Probability of $F_h^* \\equiv \\frac{F_h}{\\frac{4}{3}\\pi a^3(\\rho_p - \\rho)g}$ on top layer spheres being larger than 1 as a function of the Shields number. $\\text{Re} = 0.12\\text{--}0.13$.'  # verbatim, the paper's
 NOTE = 'The sweep grid is ours, read off Fig. 14. P over the 44 top spheres and the force window of Fig. 17.'  # ours: what we draw and what the paper does not state
 
 
 def make(paths: dict, prefix) -> None:
     plt = _plt()
-    data = open_cases({c: paths[c] for c in CASES})
+    data = open_cases({c: paths[c] for c in catalogue()[NUMBER].cases})
 
     fig, ax = plt.subplots(figsize=(4.5, 3.4))
     pts = []

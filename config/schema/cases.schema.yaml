@@ -26,3 +26,16 @@ properties:
   cases:
     type: object
     additionalProperties: {$ref: "#/$defs/settings"}
+  sweeps:
+    type: object
+    description: every sweep, declared once (solver/config/catalogue.py checks its members)
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [figure, varies, cases]
+      properties:
+        figure: {type: integer, minimum: 1, maximum: 18, description: the paper's figure that draws it}
+        varies: {enum: [theta, Re], description: the one setting its members differ in}
+        cases: {type: array, items: {type: string}, minItems: 3, uniqueItems: true,
+                description: "its members, in the order of the setting it varies"}
+        note: {type: string}

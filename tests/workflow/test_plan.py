@@ -120,14 +120,24 @@ def test_the_book_waits_for_its_profile_not_for_the_trade_set():
 
 
 def test_the_figure_catalogue_reads_what_each_script_declares():
-    """The catalogue parses the scripts' source; importing them must give the same numbers and cases."""
+    """The catalogue parses the scripts' source; importing them must give the same numbers and
+    cases, a sweep's members being the figure's cases too (Fig. 14: the four Shields sweeps of
+    config/cases.yaml, 32 runs; Fig. 15: its three Reynolds sweeps, Fig. 14's Re 0.12 points among them)."""
     import importlib
 
+    from solver.config.catalogue import load_sweeps
+
+    sweeps = load_sweeps()
     for n, fig in catalogue().items():
         mod = importlib.import_module(fig.module)
-        assert (mod.NUMBER, list(mod.CASES), list(getattr(mod, "CONFIG", []))) == (n, list(fig.cases), list(fig.config))
+        members = [c for w in getattr(mod, "SWEEPS", []) for c in sweeps[w].cases]
+        assert (mod.NUMBER, list(dict.fromkeys([*mod.CASES, *members]))) == (n, list(fig.cases))
+        assert list(getattr(mod, "CONFIG", [])) + (["config/cases.yaml"] if members else []) == list(fig.config)
         assert (ROOT / fig.script).exists()
     assert sorted(catalogue()) == list(range(1, 19))
+    assert len(catalogue()[14].cases) == 32 and "S_Re0p12_rr3_th0p8" in catalogue()[14].cases
+    assert len(catalogue()[15].cases) == 15 and "S_Re0p12_rr4_th0p15" in catalogue()[15].cases
+    assert catalogue()[18].cases == sweeps["shields_Re0p12_rr4"].cases
 
 
 def test_planning_loads_neither_pyplot_nor_numba():

@@ -17,8 +17,23 @@ def _sweep(prefix, re, rr, fluxes, developed=True):
 
 
 def _catalogue(tmp_path, per_case, extra=()):
+    """A config/cases.yaml for the runs: each sweep run (NAME_th<i>) a case with its targets, every
+    prefix a Shields sweep of them; `extra` names members that did not run (theta above the rest)."""
+    cases, members = {}, {}
+    for n, d in per_case.items():
+        cases[n] = ({"theta": d["theta_target"], "Re": d["Re_target"], "density_ratio": d["density_ratio"]}
+                    if "theta_target" in d else {"theta": 0.2, "Re": 0.12})
+    for i, n in enumerate(extra):
+        twin = next(c for c in cases if c.rsplit("_th", 1)[0] == n.rsplit("_th", 1)[0])
+        cases[n] = {**cases[twin], "theta": 1.0 + i}
+    for n in cases:
+        if "_th" in n:
+            members.setdefault(n.rsplit("_th", 1)[0], []).append(n)
+    sweeps = {p: {"figure": 14, "varies": "theta", "cases": sorted(m, key=lambda c: cases[c]["theta"])}
+              for p, m in members.items()}
     f = tmp_path / "cases.yaml"
-    f.write_text(yaml.safe_dump({"cases": {n: {} for n in [*per_case, *extra]}}))
+    f.write_text(yaml.safe_dump({"defaults": {"lubrication": True, "bed_seed": 1, "extra_layers": 0},
+                                 "cases": cases, "sweeps": sweeps}))
     return f
 
 
@@ -33,7 +48,7 @@ def test_numbers_table_and_critical_interval_of_every_sweep(tmp_path):
                       "developed": False, "not_developed_because": "gamma0_drift = 0.08 (limit 0.05)"},
                 **_sweep("S_Re0p12_rr4", 0.12, 4.0, q), **_sweep("S_Re0p12_rr3", 0.12, 3.0, late, developed=False),
                 **_sweep("R_Re0p6", 0.6, 4.0, q[1:])}
-    assert list(sweeps(per_case)) == [(0.12, 3.0), (0.12, 4.0), (0.6, 4.0)]
+    assert list(sweeps(per_case, _catalogue(tmp_path, per_case))) == [(0.12, 3.0), (0.12, 4.0), (0.6, 4.0)]
     rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case, cases_path=_catalogue(tmp_path, per_case))}
     assert rows[("Re", "B")]["relative_difference"] == pytest.approx(0.1)
     assert rows[("theta", "B")]["relative_difference"] == pytest.approx(0.0)
@@ -61,25 +76,28 @@ def test_a_sweep_finds_the_runs_it_shares_with_named_cases(tmp_path):
     must count it as run, not as missing, and read its flux."""
     q = [(0.05, 1e-6), (0.10, 2e-6), (0.15, 1e-2), (0.2, 3e-2)]
     per_case = _sweep("S_Re0p12_rr4", 0.12, 4.0, q)
+    f = _catalogue(tmp_path, per_case)
     per_case["A"] = per_case.pop("S_Re0p12_rr4_th1")  # theta 0.10, run as case A
-    f = tmp_path / "cases.yaml"
-    f.write_text(yaml.safe_dump({"cases": {"A": {}, "S_Re0p12_rr4_th0": {}, "S_Re0p12_rr4_th1": {"same_as": "A"},
-                                           "S_Re0p12_rr4_th2": {}, "S_Re0p12_rr4_th3": {}}}))
+    text = yaml.safe_load(f.read_text())
+    text["cases"]["A"] = text["cases"].pop("S_Re0p12_rr4_th1")
+    text["cases"]["S_Re0p12_rr4_th1"] = {"same_as": "A"}
+    f.write_text(yaml.safe_dump(text))
     rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case, cases_path=f)}
     lo = rows[("critical_theta_low", "sweep Re 0.12, density ratio 4")]
     assert "not run" not in lo["note"] and lo["ours"] == 0.10
 
 
-def test_force_exceedance_rows_judge_the_papers_statements():
+def test_force_exceedance_rows_judge_the_papers_statements(tmp_path):
     """P(F_z* > 1) "practically zero for theta <= 0.1, significant for theta >= 0.15" (Sec. IV D):
     the rows carry the bound (config/analysis.yaml) and how to judge it."""
     per_case = _sweep("S_Re0p12_rr4", 0.12, 4.0, [(0.05, 0.0), (0.10, 0.0), (0.15, 1e-2), (0.2, 3e-2)])
-    rows = {r["quantity"]: r for r in numbers_table(per_case) if r["quantity"].startswith("P_F")}
+    cat = _catalogue(tmp_path, per_case)
+    rows = {r["quantity"]: r for r in numbers_table(per_case, cases_path=cat) if r["quantity"].startswith("P_F")}
     assert rows["P_Fz_gt_1_max_theta_le_0p1"]["ours"] == 0.0 and rows["P_Fz_gt_1_max_theta_le_0p1"]["check"] == "below"
     assert rows["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] == 0.05 and rows["P_Fz_gt_1_min_theta_ge_0p15"]["check"] == "at_least"
     assert "keeps to it" in rows["P_Fz_gt_1_min_theta_ge_0p15"]["note"]
     per_case["S_Re0p12_rr4_th1"]["P_Fz_gt_1"] = 0.2  # theta 0.10: not practically zero
-    bad = {r["quantity"]: r for r in numbers_table(per_case)}["P_Fz_gt_1_max_theta_le_0p1"]
+    bad = {r["quantity"]: r for r in numbers_table(per_case, cases_path=cat)}["P_Fz_gt_1_max_theta_le_0p1"]
     assert bad["ours"] == 0.2 and "does NOT keep" in bad["note"]
 
 
