@@ -38,7 +38,6 @@ from .contract.files import write_netcdf
 from .coupling.stepper import Stepper
 from .fluid import Fluid
 from .ibm import SphereBoundary
-from .backends.cpu.memory import stream_copy, stream_copy_cached
 from .lattice import BYTES_PER_CELL
 from .particles.advance import advance
 from .particles.bed import generate, load_bed_config
@@ -64,7 +63,8 @@ def paper_settings() -> dict:
 
 
 def stream_bandwidth(nbytes: int = 2**30, repeats: int = 6, nontemporal: bool = False) -> float:
-    copy = stream_copy if nontemporal else stream_copy_cached
+    host = get_backend("cpu").memory  # the host's STREAM copies, whichever backend runs the case
+    copy = host.stream_copy if nontemporal else host.stream_copy_cached
     n = nbytes // 8
     a = np.ones(n)
     b = np.ones(n)

@@ -62,7 +62,7 @@ import math
 import numpy as np
 
 from .backends import get_backend
-from .backends.cpu.ibm import delta1  # noqa: F401  (the kernels' 1-D delta, for tests and docs)
+from .backends.kernels.ibm import delta1  # noqa: F401  (the kernels' 1-D delta, for tests and docs)
 from .config.settings import Forcing
 from .surface import surface_points
 

@@ -43,6 +43,17 @@ def _lint_planted(tmp_path, path: str, old: str, new: str) -> subprocess.Complet
     ("workflow/plan.py", "from solver.errors import SceneError",
      "from solver.errors import SceneError\nimport solver.backends.cpu.fluid  # noqa",
      "workflow is not allowed to import solver.backends.cpu"),
+    # the GPU's loops borrow the CPU's (the backends share only solver/backends/kernels)
+    ("solver/backends/cuda/reduce.py", "from ..kernels import reduce as R",
+     "from ..kernels import reduce as R\nfrom ..cpu import reduce as _cpu  # noqa",
+     "solver.backends.cuda is not allowed to import solver.backends.cpu"),
+    # a shared kernel body depends on one target's loops
+    ("solver/backends/kernels/ibm.py", "from numba import njit", "from numba import njit\nfrom ..cpu import memory  # noqa",
+     "solver.backends.kernels is not allowed to import solver.backends.cpu"),
+    # a model names a backend instead of asking get_backend for the scene's
+    ("solver/ibm.py", "from .backends import get_backend",
+     "from .backends import get_backend\nfrom .backends.cpu import ibm as _K  # noqa",
+     "solver.ibm is not allowed to import solver.backends.cpu"),
     # the solver asks the workflow
     ("solver/units.py", "from __future__ import annotations", "from __future__ import annotations\nimport workflow.plan  # noqa",
      "solver is not allowed to import workflow"),

@@ -1,6 +1,6 @@
 """The CUDA backend's equivalence tests. They need the cuda backend: a GPU, or numba-cuda's
 simulator (NUMBA_ENABLE_CUDASIM=1 set before numba is imported, so in a process of their own:
-tests/architecture/test_cuda_backend.py runs them that way in the default suite). On a GPU machine:
+tests/unit/backends/test_cuda_backend.py runs them that way in the default suite). On a GPU machine:
 python -m pytest tests/cuda_sim."""
 import pytest
 

@@ -28,16 +28,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ...lattice import CX as _CX, CY as _CY, CZ as _CZ, OPP as _OPP, W as _W
-
-CX = _CX.copy()
-CY = _CY.copy()
-CZ = _CZ.copy()
-OPP = _OPP.copy()
-W = _W.copy()
-FCX = CX.astype(np.float64)
-FCY = CY.astype(np.float64)
-FCZ = CZ.astype(np.float64)
+from ..kernels.tables import CX, CY, CZ, FCX, FCY, FCZ, OPP, W  # noqa: F401  (the lattice, as kernels read it)
 
 
 @njit(inline="always", boundscheck=False)

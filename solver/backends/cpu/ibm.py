@@ -1,4 +1,5 @@
-"""numba kernels of the immersed boundary (orchestration and the method: solver/ibm.py).
+"""numba loops of the immersed boundary (orchestration and the method: solver/ibm.py; the
+per-point bodies they inline, shared with the CUDA kernels: solver/backends/kernels/ibm.py).
 
 Lattice node (i, j, k) has its centre at (i + 1/2, j + 1/2, k + 1/2); x and y are periodic; z is
 periodic or bounded by walls, in which case nodes beyond the walls are not part of a kernel's
@@ -15,12 +16,13 @@ whatever the thread count).
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit, prange
 
-from .fluid import FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row
+from ..kernels.ibm import (correct_point, delta1, interp_point, plane as _plane, point_force,  # noqa: F401
+                          sphere_total, support_nodes, support_point, surface_point, wrapped as _wrapped)
+from ..kernels.tables import FCX as CXF, FCY as CYF, FCZ as CZF
+from .fluid import _gather_row
 
 # z-planes per spreading chunk: fixed, so the summation order does not depend on the threads
 CHUNK_PLANES = 6
@@ -37,24 +39,6 @@ def _dealt(slot, per, nthreads):
     return (slot % per) * nthreads + slot // per
 
 
-@njit(cache=True, inline="always")
-def delta1(r, kind):
-    """1-D regularized delta: kind 0 the 3-point kernel of Roma, Peskin & Berger (1999),
-    kind 1 Peskin's (2002) 4-point kernel."""
-    r = abs(r)
-    if kind == 0:
-        if r <= 0.5:
-            return (1.0 + math.sqrt(1.0 - 3.0 * r * r)) / 3.0
-        if r <= 1.5:
-            return (5.0 - 3.0 * r - math.sqrt(max(0.0, 1.0 - 3.0 * (1.0 - r) ** 2))) / 6.0
-        return 0.0
-    if r <= 1.0:
-        return (3.0 - 2.0 * r + math.sqrt(1.0 + 4.0 * r - 4.0 * r * r)) / 8.0
-    if r <= 2.0:
-        return (5.0 - 2.0 * r - math.sqrt(max(0.0, -7.0 + 12.0 * r - 4.0 * r * r))) / 8.0
-    return 0.0
-
-
 @njit(cache=True, parallel=True)
 def surface_state(xc, vc, wc, normals, radius, X, Us):
     """Positions X and rigid-body velocities Us = u_p + w_p x (X - x_p) of all surface points,
@@ -65,44 +49,12 @@ def surface_state(xc, vc, wc, normals, radius, X, Us):
             surface_point(s, p, s * n + p, xc, vc, wc, normals, radius, X, Us)
 
 
-@njit(cache=True, inline="always")
-def surface_point(s, p, L, xc, vc, wc, normals, radius, X, Us):
-    """Point p of sphere s (index L): its position and rigid-body velocity."""
-    r0 = radius * normals[p, 0]
-    r1 = radius * normals[p, 1]
-    r2 = radius * normals[p, 2]
-    X[L, 0] = xc[s, 0] + r0
-    X[L, 1] = xc[s, 1] + r1
-    X[L, 2] = xc[s, 2] + r2
-    Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
-    Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
-    Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
-
-
 @njit(cache=True, parallel=True)
 def support_weights(X, kind, i0, wts):
     """First node index (N, 3) and 1-D kernel weights (N, 3, m) of each point's support,
-    m = 3 (Roma) or 4 (Peskin). The tensor product of the three 1-D weights is the 3-D kernel,
-    so 3m delta evaluations serve the m^3 nodes."""
-    m = wts.shape[2]
-    hw = 0.5 * m
+    m = 3 (Roma) or 4 (Peskin)."""
     for L in prange(X.shape[0]):
-        for d in range(3):
-            c = X[L, d] - 0.5
-            first = int(math.ceil(c - hw))
-            i0[L, d] = first
-            for k in range(m):
-                wts[L, d, k] = delta1(first + k - c, kind)
-
-
-@njit(cache=True, inline="always")
-def _plane(k, nz, z_periodic):
-    """Plane index of support plane k, or -1 beyond a wall."""
-    if z_periodic:
-        return k % nz
-    if k < 0 or k >= nz:
-        return -1
-    return k
+        support_point(L, X, kind, i0, wts)
 
 
 @njit(cache=True)
@@ -211,43 +163,6 @@ def velocity_at_marked(h, mask, z_periodic, uwall, g, u_out, nt):
                 u_out[2, k, j, i] = (jz + 0.5 * g[2]) * inv
 
 
-@njit(cache=True, inline="always")
-def _wrapped(first, m, n, out):
-    """out[c] = (first + c) mod n for c < m, without a division per node."""
-    v = first % n
-    for c in range(m):
-        out[c] = v
-        v += 1
-        if v == n:
-            v = 0
-
-
-@njit(cache=True, inline="always")
-def interp_point(u, aux, na, L, wts, ii, jj, kk, m):
-    """u (3 components) and, when na > 0, aux[0] interpolated at point L over its support nodes
-    kk x jj x ii (kk[a] < 0: a plane beyond a wall, not part of the support)."""
-    s0 = 0.0
-    s1 = 0.0
-    s2 = 0.0
-    sa = 0.0
-    for a in range(m):
-        k = kk[a]
-        if k < 0:
-            continue
-        for b in range(m):
-            j = jj[b]
-            wzy = wts[L, 2, a] * wts[L, 1, b]
-            for c in range(m):
-                i = ii[c]
-                d = wzy * wts[L, 0, c]
-                s0 += d * u[0, k, j, i]
-                s1 += d * u[1, k, j, i]
-                s2 += d * u[2, k, j, i]
-                if na > 0:
-                    sa += d * aux[0, k, j, i]
-    return s0, s1, s2, sa
-
-
 @njit(cache=True, parallel=True, boundscheck=False)
 def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
     """out[L] = sum over the support of u(x) delta(x - X_L), and the same for the scalar fields
@@ -262,25 +177,13 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
         jj = np.empty(4, dtype=np.int64)
         kk = np.empty(4, dtype=np.int64)
         for L in range(blk * BLOCK, min(n, (blk + 1) * BLOCK)):
-            _wrapped(i0[L, 0], m, nx, ii)
-            _wrapped(i0[L, 1], m, ny, jj)
-            for a in range(m):
-                kk[a] = _plane(i0[L, 2] + a, nz, z_periodic)
+            support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
             s0, s1, s2, sa = interp_point(u, aux, na, L, wts, ii, jj, kk, m)
             out[L, 0] = s0
             out[L, 1] = s1
             out[L, 2] = s2
             if na > 0:
                 out_aux[L, 0] = sa
-
-
-@njit(cache=True, inline="always")
-def point_force(F, L, dV, nc):
-    """What point L spreads per unit weight: its force times its volume, F_L dV (a 3-component
-    field), or its volume dV alone (a one-component field: the row sums' spreading)."""
-    if nc == 3:
-        return F[L, 0] * dV, F[L, 1] * dV, F[L, 2] * dV
-    return dV, 0.0, 0.0
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
@@ -330,14 +233,9 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
 
 @njit(cache=True, parallel=True)
 def correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
-    """One direct-forcing correction: U = u* + f/(2 rho) interpolated, dF = 2 rho s_L (Us - U),
-    FL += dF; s_L is the point's scale (1 for plain forcing, 1 / row sum when scaled)."""
+    """One direct-forcing correction at every point (kernels/ibm.py::correct_point)."""
     for L in prange(Us.shape[0]):
-        c = two_rho * scale[L]
-        for d in range(3):
-            e = Us[L, d] - (Ustar[L, d] + half_inv_rho * Uf[L, d])
-            dF[L, d] = c * e
-            FL[L, d] += c * e
+        correct_point(L, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF)
 
 
 @njit(cache=True, parallel=True)
@@ -345,30 +243,3 @@ def sphere_totals(FL, dV, normals, radius, F, T):
     """Force and torque on each sphere: minus the sum of what its points spread."""
     for s in prange(F.shape[0]):
         sphere_total(s, FL, dV, normals, radius, F, T)
-
-
-@njit(cache=True, inline="always")
-def sphere_total(s, FL, dV, normals, radius, F, T):
-    """Force and torque on sphere s: minus the sum of what its points spread."""
-    n = normals.shape[0]
-    f0 = f1 = f2 = t0 = t1 = t2 = 0.0
-    for p in range(n):
-        L = s * n + p
-        g0 = FL[L, 0] * dV
-        g1 = FL[L, 1] * dV
-        g2 = FL[L, 2] * dV
-        r0 = radius * normals[p, 0]
-        r1 = radius * normals[p, 1]
-        r2 = radius * normals[p, 2]
-        f0 += g0
-        f1 += g1
-        f2 += g2
-        t0 += r1 * g2 - r2 * g1
-        t1 += r2 * g0 - r0 * g2
-        t2 += r0 * g1 - r1 * g0
-    F[s, 0] = -f0
-    F[s, 1] = -f1
-    F[s, 2] = -f2
-    T[s, 0] = -t0
-    T[s, 1] = -t1
-    T[s, 2] = -t2

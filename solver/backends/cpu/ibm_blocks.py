@@ -40,8 +40,10 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .fluid import CX, CY, CZ, FCX as CXF, FCY as CYF, FCZ as CZF, _gather_row, bounce_back
-from .ibm import _dealt, delta1, interp_point, point_force, sphere_total, surface_point
+from ..kernels.tables import CX, CY, CZ, FCX as CXF, FCY as CYF, FCZ as CZF
+from .fluid import _gather_row, bounce_back
+from ..kernels.ibm import delta1, interp_point, point_force, sphere_total, surface_point
+from .ibm import _dealt
 
 
 def block_size(radius: float, m: int) -> int:

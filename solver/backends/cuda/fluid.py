@@ -14,9 +14,7 @@ from __future__ import annotations
 
 from numba import cuda, float64
 
-from ..cpu.fluid import CX, CY, CZ, FCX, FCY, FCZ, OPP, W  # the lattice's tables, as the CPU kernels hold them
-
-Q = 19
+from ..kernels.tables import CX, CY, CZ, FCX, FCY, FCZ, OPP, Q, W  # noqa: F401  (the lattice, as kernels read it)
 
 
 @cuda.jit(device=True)

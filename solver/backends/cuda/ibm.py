@@ -9,39 +9,21 @@ is bit-reproducible; this one is reproducible to round-off.
 """
 from __future__ import annotations
 
-import math
+from numba import cuda, float64, int64
 
-from numba import cuda, float64
+from ..kernels import ibm as B
+from .device import body
+from .fluid import cell, pulled
 
-from .fluid import cell, pulled, wrap
-
-
-@cuda.jit(device=True)
-def delta1(r, kind):
-    """1-D regularized delta (solver/backends/cpu/ibm.py::delta1): kind 0 Roma et al. (1999)
-    3-point, kind 1 Peskin (2002) 4-point."""
-    r = abs(r)
-    if kind == 0:
-        if r <= 0.5:
-            return (1.0 + math.sqrt(1.0 - 3.0 * r * r)) / 3.0
-        if r <= 1.5:
-            return (5.0 - 3.0 * r - math.sqrt(max(0.0, 1.0 - 3.0 * (1.0 - r) ** 2))) / 6.0
-        return 0.0
-    if r <= 1.0:
-        return (3.0 - 2.0 * r + math.sqrt(1.0 + 4.0 * r - 4.0 * r * r)) / 8.0
-    if r <= 2.0:
-        return (5.0 - 2.0 * r - math.sqrt(max(0.0, -7.0 + 12.0 * r - 4.0 * r * r))) / 8.0
-    return 0.0
-
-
-@cuda.jit(device=True)
-def plane(k, nz, z_periodic):
-    """Plane index of support plane k, or -1 beyond a wall."""
-    if z_periodic:
-        return wrap(k, nz)
-    if k < 0 or k >= nz:
-        return -1
-    return k
+# the per-point bodies, as the CPU loops inline them (solver/backends/kernels/ibm.py)
+delta1 = body(B.delta1)
+surface_point = body(B.surface_point)
+support_point = body(B.support_point)
+support_nodes = body(B.support_nodes)
+interp_point = body(B.interp_point)
+point_force = body(B.point_force)
+correct_point = body(B.correct_point)
+sphere_total = body(B.sphere_total)
 
 
 @cuda.jit
@@ -52,32 +34,15 @@ def surface_state(xc, vc, wc, normals, radius, X, Us):
     if L >= X.shape[0]:
         return
     s = L // n
-    p = L - s * n
-    r0 = radius * normals[p, 0]
-    r1 = radius * normals[p, 1]
-    r2 = radius * normals[p, 2]
-    X[L, 0] = xc[s, 0] + r0
-    X[L, 1] = xc[s, 1] + r1
-    X[L, 2] = xc[s, 2] + r2
-    Us[L, 0] = vc[s, 0] + wc[s, 1] * r2 - wc[s, 2] * r1
-    Us[L, 1] = vc[s, 1] + wc[s, 2] * r0 - wc[s, 0] * r2
-    Us[L, 2] = vc[s, 2] + wc[s, 0] * r1 - wc[s, 1] * r0
+    surface_point(s, L - s * n, L, xc, vc, wc, normals, radius, X, Us)
 
 
 @cuda.jit
 def support_weights(X, kind, i0, wts):
     """First node and 1-D kernel weights of each point's support."""
     L = cuda.grid(1)
-    if L >= X.shape[0]:
-        return
-    m = wts.shape[2]
-    hw = 0.5 * m
-    for d in range(3):
-        c = X[L, d] - 0.5
-        first = int(math.ceil(c - hw))
-        i0[L, d] = first
-        for k in range(m):
-            wts[L, d, k] = delta1(first + k - c, kind)
+    if L < X.shape[0]:
+        support_point(L, X, kind, i0, wts)
 
 
 @cuda.jit
@@ -104,14 +69,17 @@ def mark_supports(i0, m, z_periodic, mask):
     L = cuda.grid(1)
     if L >= i0.shape[0]:
         return
+    ii = cuda.local.array(4, int64)
+    jj = cuda.local.array(4, int64)
+    kk = cuda.local.array(4, int64)
+    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
     for a in range(m):
-        k = plane(i0[L, 2] + a, nz, z_periodic)
+        k = kk[a]
         if k < 0:
             continue
         for b in range(m):
-            j = wrap(i0[L, 1] + b, ny)
             for c in range(m):
-                mask[k, j, wrap(i0[L, 0] + c, nx)] = 1
+                mask[k, jj[b], ii[c]] = 1
 
 
 @cuda.jit
@@ -136,32 +104,18 @@ def velocity_at_marked(h, mask, z_periodic, ubx, uby, utx, uty, gx, gy, gz, u_ou
 @cuda.jit
 def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
     """out[L] = sum over the support of u delta(x - X_L) (and the scalar aux field alike), in the
-    CPU kernel's order of summation."""
+    CPU kernel's order of summation (the same body)."""
     nz, ny, nx = u.shape[1], u.shape[2], u.shape[3]
     na = aux.shape[0]
     m = wts.shape[2]
     L = cuda.grid(1)
     if L >= i0.shape[0]:
         return
-    s0 = 0.0
-    s1 = 0.0
-    s2 = 0.0
-    sa = 0.0
-    for a in range(m):
-        k = plane(i0[L, 2] + a, nz, z_periodic)
-        if k < 0:
-            continue
-        for b in range(m):
-            j = wrap(i0[L, 1] + b, ny)
-            wzy = wts[L, 2, a] * wts[L, 1, b]
-            for c in range(m):
-                i = wrap(i0[L, 0] + c, nx)
-                d = wzy * wts[L, 0, c]
-                s0 += d * u[0, k, j, i]
-                s1 += d * u[1, k, j, i]
-                s2 += d * u[2, k, j, i]
-                if na > 0:
-                    sa += d * aux[0, k, j, i]
+    ii = cuda.local.array(4, int64)
+    jj = cuda.local.array(4, int64)
+    kk = cuda.local.array(4, int64)
+    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
+    s0, s1, s2, sa = interp_point(u, aux, na, L, wts, ii, jj, kk, m)
     out[L, 0] = s0
     out[L, 1] = s1
     out[L, 2] = s2
@@ -179,23 +133,20 @@ def spread(F, dV, i0, wts, z_periodic, field):
     L = cuda.grid(1)
     if L >= i0.shape[0]:
         return
-    if nc == 3:
-        f0 = F[L, 0] * dV
-        f1 = F[L, 1] * dV
-        f2 = F[L, 2] * dV
-    else:
-        f0 = dV
-        f1 = 0.0
-        f2 = 0.0
+    f0, f1, f2 = point_force(F, L, dV, nc)
+    ii = cuda.local.array(4, int64)
+    jj = cuda.local.array(4, int64)
+    kk = cuda.local.array(4, int64)
+    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
     for a in range(m):
-        k = plane(i0[L, 2] + a, nz, z_periodic)
+        k = kk[a]
         if k < 0:
             continue
         for b in range(m):
-            j = wrap(i0[L, 1] + b, ny)
+            j = jj[b]
             wzy = wts[L, 2, a] * wts[L, 1, b]
             for c in range(m):
-                i = wrap(i0[L, 0] + c, nx)
+                i = ii[c]
                 d = wzy * wts[L, 0, c]
                 cuda.atomic.add(field, (0, k, j, i), d * f0)
                 if nc == 3:
@@ -207,48 +158,16 @@ def spread(F, dV, i0, wts, z_periodic, field):
 def correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
     """dF = 2 rho s_L (Us - (u* + f / (2 rho))), FL += dF."""
     L = cuda.grid(1)
-    if L >= Us.shape[0]:
-        return
-    c = two_rho * scale[L]
-    for d in range(3):
-        e = Us[L, d] - (Ustar[L, d] + half_inv_rho * Uf[L, d])
-        dF[L, d] = c * e
-        FL[L, d] += c * e
+    if L < Us.shape[0]:
+        correct_point(L, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF)
 
 
 @cuda.jit
 def sphere_totals(FL, dV, normals, radius, F, T):
     """Force and torque on each sphere (one thread per sphere): minus what its points spread."""
-    n = normals.shape[0]
     s = cuda.grid(1)
-    if s >= F.shape[0]:
-        return
-    f0 = 0.0
-    f1 = 0.0
-    f2 = 0.0
-    t0 = 0.0
-    t1 = 0.0
-    t2 = 0.0
-    for p in range(n):
-        L = s * n + p
-        g0 = FL[L, 0] * dV
-        g1 = FL[L, 1] * dV
-        g2 = FL[L, 2] * dV
-        r0 = radius * normals[p, 0]
-        r1 = radius * normals[p, 1]
-        r2 = radius * normals[p, 2]
-        f0 += g0
-        f1 += g1
-        f2 += g2
-        t0 += r1 * g2 - r2 * g1
-        t1 += r2 * g0 - r0 * g2
-        t2 += r0 * g1 - r1 * g0
-    F[s, 0] = -f0
-    F[s, 1] = -f1
-    F[s, 2] = -f2
-    T[s, 0] = -t0
-    T[s, 1] = -t1
-    T[s, 2] = -t2
+    if s < F.shape[0]:
+        sphere_total(s, FL, dV, normals, radius, F, T)
 
 
 @cuda.jit

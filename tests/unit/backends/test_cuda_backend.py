@@ -1,6 +1,7 @@
 """The CUDA backend without a GPU: its kernels against the CPU's under numba-cuda's simulator (in a
-process of its own, since the simulator must be chosen before numba is imported), and a clear
-refusal of run.backend = cuda where no GPU is found."""
+process of its own, since the simulator must be chosen before numba is imported), the offline PTX
+check's coverage, and a clear refusal of run.backend = cuda where no GPU is found."""
+import json
 import os
 import subprocess
 import sys
@@ -28,3 +29,32 @@ def test_cuda_is_refused_before_any_step_without_a_gpu(tmp_path):
         assert r.returncode == 2, r.stderr
         assert "'run.backend' = cuda" in r.stderr and "no CUDA GPU" in r.stderr and "allowed here: cpu" in r.stderr
     assert not (tmp_path / "c.nc").exists()
+
+
+def test_the_offline_ptx_check_launches_every_cuda_kernel(tmp_path):
+    """solver/ptxcheck.py compiles for the device what its scene launches under the simulator, so
+    that scene must launch every kernel the backend defines, with arguments of known numba types,
+    or a kernel would go unchecked (a new kernel the scene misses fails here)."""
+    from solver.ptxcheck import defined_kernels
+
+    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1")
+    r = subprocess.run([sys.executable, "-m", "solver.ptxcheck", str(tmp_path), "--record-only"], cwd=ROOT, env=env,
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-3000:]
+    launched = json.loads((tmp_path / "launches.json").read_text())
+    assert sorted(launched) == defined_kernels() and len(launched) >= 16
+    assert all(d[0] != "unknown" for sigs in launched.values() for sig in sigs for d in sig)
+    # float64 and float32 populations both reach the fluid kernel
+    assert {sig[0][1] for sig in launched["solver.backends.cuda.fluid:stream_collide"]} == {"float32", "float64"}
+
+
+def test_the_offline_ptx_check_says_what_it_needs_where_nvvm_is_missing(tmp_path):
+    from solver.ptxcheck import nvvm_problem
+
+    if not nvvm_problem():
+        pytest.skip("this machine has the CUDA toolkit's NVVM: python -m solver.ptxcheck runs in full here")
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_ENABLE_CUDASIM"}
+    r = subprocess.run([sys.executable, "-m", "solver.ptxcheck", str(tmp_path)], cwd=ROOT, env=env,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 3 and "config/gpu/requirements.txt" in r.stderr, r.stderr[-2000:]
+    assert not (tmp_path / "ptx.json").exists()

@@ -1,0 +1,204 @@
+"""The CUDA backend compiled for a GPU on a machine without one: every kernel that a short coupled
+scene launches, compiled to PTX for a compute capability (default 9.0, the H100) with the CUDA
+toolkit's NVVM (the wheels of config/gpu/requirements.txt), no GPU or driver needed.
+
+Two steps in two processes, since numba-cuda's simulator is chosen when numba is imported:
+- `record` (under NUMBA_ENABLE_CUDASIM=1): the scene runs a few steps on the cuda backend, with
+  sampling and the stability check, a float32 fluid step and the memory kernels (the bench's
+  copy, the fill) beside it; each kernel launch is noted with the numba types of its arguments;
+- `compile` (simulator off): each kernel's Python function is compiled for each signature noted,
+  with cuda.compile_ptx, so the shared bodies (solver/backends/kernels) become device functions
+  exactly as on a GPU.
+It shows that the kernels compile for the device; not that they run, nor how fast (the device
+check does that on a GPU: config/gpu/check.py).
+
+    python -m solver.ptxcheck OUT [--cc 9.0]     # OUT/launches.json, OUT/ptx.json; exit 0: all
+                                                 # compiled, 1: some did not, 3: no NVVM here
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+# a free sphere settling onto a fixed one and a third beside them, between moving walls: every
+# forcing kernel (row-sum scaling, one iteration), collisions and lubrication within two steps
+SCENE = "sphere_shear"
+SCENE_SET = [
+    "domain.nx=12", "domain.ny=12", "domain.nz=16", "particles.radius=3.0", "particles.gravity=[0, 0, -2e-5]",
+    "walls.top.velocity=[0.01, 0.0]", "initial.kind=shear", "particles.collisions.enabled=true",
+    "particles.lubrication.enabled=true", "particles.ibm.iterations=1", "particles.ibm.scaling=row_sum",
+    "particles.spheres=[{kind: fixed, position: [6, 6, 3]}, {kind: free, position: [6, 6, 9.1]},"
+    " {kind: free, position: [11, 9.4, 9.1]}]",
+    "run.steps=2", "output.interval=1", "limits.check_interval=1", "run.backend=cuda",
+]
+
+
+def _describe(a) -> list:
+    """The numba type of a kernel argument as JSON: ["array", dtype, ndim, layout] or [scalar]."""
+    import numpy as np
+
+    arr = getattr(a, "_ary", a)  # the simulator's device array wraps a numpy array
+    if isinstance(arr, np.ndarray):
+        return ["array", arr.dtype.name, arr.ndim, "C" if arr.flags.c_contiguous else "A"]
+    if isinstance(a, (bool, np.bool_)):
+        return ["boolean"]
+    if isinstance(a, int):
+        return ["int64"]
+    if isinstance(a, float):
+        return ["float64"]
+    if isinstance(a, np.generic):
+        return [a.dtype.name]
+    return ["unknown", type(a).__name__]
+
+
+def record(out: Path) -> dict:
+    """Under the simulator: run the scene and the extras, noting every launch (module docstring)."""
+    from numba.cuda.simulator.kernel import FakeCUDAKernel
+
+    seen: dict = {}
+    old = FakeCUDAKernel.__call__
+
+    def call(self, *args):
+        from numba.cuda.simulator import kernel as sim
+
+        if not (self._device or sim._kernel_context):
+            key = f"{self.fn.__module__}:{self.fn.__name__}"
+            sig = [_describe(a) for a in args]
+            if sig not in seen.setdefault(key, []):
+                seen[key].append(sig)
+        return old(self, *args)
+
+    FakeCUDAKernel.__call__ = call
+    try:
+        import numpy as np
+
+        from .backends import get_backend
+        from .fluid import Fluid
+        from .run.loop import run_scene
+        from .scene import load_scene
+
+        run_scene(load_scene(SCENE, SCENE_SET), progress=False)
+        Fluid((6, 5, 7), 0.1, dtype="float32", z_periodic=True, body_force=(1e-5, 0.0, 0.0), backend="cuda").step(1)
+        B = get_backend("cuda")
+        a, b = B.to_device(np.ones(256)), B.zeros(256)
+        B.memory.copy[2, 128](a, b)  # the bench's bandwidth copy
+        B.memory.fill[2, 128](b, 0.0)
+    finally:
+        FakeCUDAKernel.__call__ = old
+    Path(out).mkdir(parents=True, exist_ok=True)
+    (Path(out) / "launches.json").write_text(json.dumps(seen, indent=1, sort_keys=True))
+    return seen
+
+
+def defined_kernels() -> list[str]:
+    """Every kernel (not device function) of the cuda backend's modules, as module:name."""
+    import importlib
+
+    names = []
+    for m in ("fluid", "ibm", "reduce", "memory"):
+        mod = importlib.import_module(f"solver.backends.cuda.{m}")
+        for name, k in vars(mod).items():
+            fn = getattr(k, "py_func", None)
+            device = getattr(k, "_device", None)
+            if device is None:
+                device = getattr(k, "targetoptions", {}).get("device", False)
+            if fn is not None and fn.__module__ == mod.__name__ and not device:
+                names.append(f"{mod.__name__}:{name}")
+    return sorted(names)
+
+
+def _numba_type(d: list):
+    from numba import types
+
+    if d[0] == "array":
+        return types.Array(getattr(types, d[1]), int(d[2]), d[3])
+    if d[0] == "unknown":
+        raise TypeError(f"an argument of type {d[1]} has no numba type here")
+    return getattr(types, d[0])
+
+
+def compile_all(launches: dict, cc: tuple[int, int]) -> dict:
+    """cuda.compile_ptx of every recorded kernel and signature for compute capability cc."""
+    import importlib
+
+    import numba.cuda.dispatcher as disp
+    from numba import cuda
+
+    class _Device:  # compiling a device function asks the current device for its capability
+        compute_capability = cc
+
+    report, old = {}, disp.get_current_device
+    disp.get_current_device = lambda: _Device()
+    try:
+        for key, sigs in sorted(launches.items()):
+            mod, name = key.split(":")
+            k = getattr(importlib.import_module(mod), name)
+            r = {"signatures": len(sigs), "ok": True, "ptx_bytes": 0}
+            for sig in sigs:
+                try:
+                    ptx, _ = cuda.compile_ptx(k.py_func, tuple(_numba_type(d) for d in sig), cc=cc,
+                                              fastmath=bool(k.targetoptions.get("fastmath", False)))
+                    r["ptx_bytes"] += len(ptx)
+                    r["ptx_version"] = next((ln.split()[1] for ln in ptx.splitlines() if ln.startswith(".version")), "?")
+                except Exception as e:  # noqa: BLE001  (the report names every failure)
+                    r["ok"] = False
+                    r.setdefault("errors", []).append(f"{type(e).__name__}: {str(e).splitlines()[0][:300]}")
+            report[key] = r
+    finally:
+        disp.get_current_device = old
+    return report
+
+
+def nvvm_problem() -> str:
+    """'' when NVVM loads here, else why not and the remedy."""
+    try:
+        from numba.cuda.cudadrv import nvvm
+
+        nvvm.NVVM()
+        return ""
+    except Exception as e:  # noqa: BLE001
+        return (f"no CUDA toolkit NVVM here ({type(e).__name__}: {str(e).splitlines()[0][:200]}); install the GPU "
+                "wheels (python -m pip install -r config/gpu/requirements.txt), or put them on PYTHONPATH and their "
+                "nvidia/cu13/lib on LD_LIBRARY_PATH")
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m solver.ptxcheck", description=__doc__.split("\n\n")[0])
+    p.add_argument("out", type=Path)
+    p.add_argument("--cc", default="9.0", help="compute capability, major.minor (default 9.0: H100)")
+    p.add_argument("--record-only", action="store_true", help=argparse.SUPPRESS)
+    args = p.parse_args(argv)
+    if args.record_only:
+        record(args.out)
+        return 0
+    if os.environ.get("NUMBA_ENABLE_CUDASIM") == "1":
+        print("ptxcheck: run it without NUMBA_ENABLE_CUDASIM (it starts the simulator itself)", file=sys.stderr)
+        return 2
+    why = nvvm_problem()
+    if why:
+        print(f"ptxcheck: {why}", file=sys.stderr)
+        return 3
+    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1")
+    r = subprocess.run([sys.executable, "-m", "solver.ptxcheck", str(args.out), "--record-only"], env=env)
+    if r.returncode:
+        return r.returncode
+    launches = json.loads((args.out / "launches.json").read_text())
+    cc = tuple(int(v) for v in args.cc.split("."))
+    kernels = compile_all(launches, cc)
+    never = sorted(set(defined_kernels()) - set(launches))
+    summary = {"cc": args.cc, "all_ok": all(k["ok"] for k in kernels.values()), "kernels": kernels,
+               "never_launched": never}
+    (args.out / "ptx.json").write_text(json.dumps(summary, indent=1, sort_keys=True))
+    bad = [k for k, v in kernels.items() if not v["ok"]]
+    print(f"ptxcheck: {len(kernels) - len(bad)} of {len(kernels)} kernels compile for sm_{args.cc.replace('.', '')}"
+          + (f"; failed: {', '.join(bad)}" if bad else "") + (f"; never launched: {', '.join(never)}" if never else ""))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
