@@ -13,7 +13,7 @@ It shows that the kernels compile for the device; not that they run, nor how fas
 check does that on a GPU: config/gpu/check.py).
 
     python -m solver.ptxcheck OUT [--cc 9.0]     # OUT/launches.json, OUT/ptx.json; exit 0: all
-                                                 # compiled, 1: some did not, 3: no NVVM here
+                                                 # compiled, 1: some did not, 3: no toolkit here
 """
 from __future__ import annotations
 
@@ -152,17 +152,21 @@ def compile_all(launches: dict, cc: tuple[int, int]) -> dict:
     return report
 
 
-def nvvm_problem() -> str:
-    """'' when NVVM loads here, else why not and the remedy."""
-    try:
-        from numba.cuda.cudadrv import nvvm
+def _probe(x):
+    x[0] = 1.0
 
-        nvvm.NVVM()
+
+def toolkit_problem() -> str:
+    """'' when a kernel compiles to PTX here (NVVM and NVRTC found), else why not and the remedy."""
+    try:
+        from numba import cuda, float64
+
+        cuda.compile_ptx(_probe, (float64[::1],), cc=(9, 0))
         return ""
     except Exception as e:  # noqa: BLE001
-        return (f"no CUDA toolkit NVVM here ({type(e).__name__}: {str(e).splitlines()[0][:200]}); install the GPU "
-                "wheels (python -m pip install -r config/gpu/requirements.txt), or put them on PYTHONPATH and their "
-                "nvidia/cu13/lib on LD_LIBRARY_PATH")
+        return (f"the CUDA toolkit's compilers are not found here ({type(e).__name__}: {str(e).splitlines()[0][:200]}); "
+                "install the GPU wheels (python -m pip install -r config/gpu/requirements.txt), or put them on "
+                "PYTHONPATH and their nvidia/cu13/lib on LD_LIBRARY_PATH")
 
 
 def main(argv=None) -> int:
@@ -179,7 +183,7 @@ def main(argv=None) -> int:
     if os.environ.get("NUMBA_ENABLE_CUDASIM") == "1":
         print("ptxcheck: run it without NUMBA_ENABLE_CUDASIM (it starts the simulator itself)", file=sys.stderr)
         return 2
-    why = nvvm_problem()
+    why = toolkit_problem()
     if why:
         print(f"ptxcheck: {why}", file=sys.stderr)
         return 3

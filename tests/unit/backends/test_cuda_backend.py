@@ -48,11 +48,11 @@ def test_the_offline_ptx_check_launches_every_cuda_kernel(tmp_path):
     assert {sig[0][1] for sig in launched["solver.backends.cuda.fluid:stream_collide"]} == {"float32", "float64"}
 
 
-def test_the_offline_ptx_check_says_what_it_needs_where_nvvm_is_missing(tmp_path):
-    from solver.ptxcheck import nvvm_problem
+def test_the_offline_ptx_check_says_what_it_needs_where_the_toolkit_is_missing(tmp_path):
+    from solver.ptxcheck import toolkit_problem
 
-    if not nvvm_problem():
-        pytest.skip("this machine has the CUDA toolkit's NVVM: python -m solver.ptxcheck runs in full here")
+    if not toolkit_problem():
+        pytest.skip("this machine compiles CUDA kernels to PTX: python -m solver.ptxcheck runs in full here")
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_ENABLE_CUDASIM"}
     r = subprocess.run([sys.executable, "-m", "solver.ptxcheck", str(tmp_path)], cwd=ROOT, env=env,
                        capture_output=True, text=True, timeout=300)
