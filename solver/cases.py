@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import copy
 import math
-from pathlib import Path
 
 from .config.catalogue import PHYSICS_KEYS, load_cases, load_profiles  # noqa: F401  (the config readers, re-exported)
 from .errors import SceneError

@@ -25,7 +25,7 @@ class SphereKind(IntEnum):
 
 
 class DeltaKernel(Enum):
-    """Regularized delta kernels of the immersed boundary (solver/kernels/ibm.py::delta1)."""
+    """Regularized delta kernels of the immersed boundary (solver/backends/kernels/ibm.py::delta1)."""
 
     ROMA3 = "roma3"      # 3-point kernel of Roma, Peskin & Berger (1999)
     PESKIN4 = "peskin4"  # 4-point kernel of Peskin (2002)

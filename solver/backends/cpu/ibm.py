@@ -19,8 +19,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ..kernels.ibm import (correct_point, delta1, interp_point, plane as _plane, point_force,  # noqa: F401
-                          sphere_total, support_nodes, support_point, surface_point, wrapped as _wrapped)
+from ..kernels.ibm import (correct_point, interp_point, plane as _plane, point_force, sphere_total, support_nodes,
+                          support_point, surface_point, wrapped as _wrapped)
 from ..kernels.tables import FCX as CXF, FCY as CYF, FCZ as CZF
 from .fluid import _gather_row
 

@@ -16,7 +16,6 @@ from .device import body
 from .fluid import cell, pulled
 
 # the per-point bodies, as the CPU loops inline them (solver/backends/kernels/ibm.py)
-delta1 = body(B.delta1)
 surface_point = body(B.surface_point)
 support_point = body(B.support_point)
 support_nodes = body(B.support_nodes)
