@@ -228,28 +228,29 @@ def particle_update(bed_path, ps: dict, steps: int = 200) -> dict:
             "collisions_per_s": n / el if el > 0 else 0.0}
 
 
-def _timed_calls(B, names, into: dict):
-    """Wrap the backend's methods `names` so that each call adds its seconds to into[name] (a GPU's
-    calls end with a synchronisation); returns the function that undoes the wrapping."""
+def _timed_calls(obj, names, into: dict, sync):
+    """Wrap the methods (or kept launches) `names` of obj so that each call adds its seconds to
+    into[name], ending with sync() (a GPU's synchronisation); returns the function that undoes the
+    wrapping."""
     saved = {}
     for n in names:
-        f = getattr(B, n)
-        saved[n] = B.__dict__.get(n)
+        f = getattr(obj, n)
+        saved[n] = obj.__dict__.get(n)
 
         def timed(*a, _f=f, _n=n):
             t = time.perf_counter()
             out = _f(*a)
-            B.synchronize()
+            sync()
             into[_n] = into.get(_n, 0.0) + time.perf_counter() - t
             return out
-        setattr(B, n, timed)
+        setattr(obj, n, timed)
 
     def undo():
         for n, f in saved.items():
             if f is None:
-                delattr(B, n)
+                delattr(obj, n)
             else:
-                setattr(B, n, f)
+                setattr(obj, n, f)
     return undo
 
 
@@ -269,8 +270,13 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
     particles = sum(ops.values())
     B = st.fluid.backend
     kernels: dict[str, float] = {}
-    names = [n for n in dir(B) if (n.startswith("ibm_") or n in IBM_KERNELS) and callable(getattr(B, n))]
-    undo = _timed_calls(B, names, kernels)
+    if st.ibm.backend_step:  # the backend's own forcing step: its kernels
+        obj = st.ibm.step
+        names = list(obj.KERNELS)
+    else:
+        obj = B
+        names = [n for n in IBM_KERNELS if callable(getattr(B, n, None))]
+    undo = _timed_calls(obj, names, kernels, B.synchronize)
     try:
         st.timed(steps)
     finally:
@@ -283,7 +289,7 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
            "ibm_kernels_s": {k: v / steps for k, v in sorted(kernels.items(), key=lambda kv: -kv[1])}}
     out["ibm_over_fluid"] = out["ibm_step_s"] / out["fluid_step_s"]
     out["coupled_over_fluid"] = out["coupled_step_s"] / out["fluid_step_s"]
-    if ib.on_blocks:
+    if ib.backend_step:
         # the same run on with the point-by-point forcing in the stepper's place, after one
         # step that compiles it
         forcing_op = next(o for o in st.operators if o.name == "immersed boundary")

@@ -138,7 +138,7 @@ def smoke(out: Path) -> dict:
 def counting(backend_modules):
     """Counts kernel launches (by kernel name) and host-device transfers while active: patches
     the launch (`kernel[grid, block]`) of every kernel in the modules, cuda.to_device and the
-    device arrays' copy_to_host. Yields the counter dict."""
+    device arrays' copy_to_device and copy_to_host. Yields the counter dict."""
     counts: dict = {"launches": {}, "to_device": 0, "to_host": 0}
     undo = []
 
@@ -178,6 +178,7 @@ def counting(backend_modules):
 
     arr_cls = type(cuda.to_device(np.zeros(1)))
     patch(cuda, "to_device", counted("to_device"))
+    patch(arr_cls, "copy_to_device", counted("to_device"))  # into an array kept on the device
     patch(arr_cls, "copy_to_host", counted("to_host"))
     try:
         yield counts
@@ -189,7 +190,7 @@ def counting(backend_modules):
 def profile(out: Path, scene: dict | None = None, steps: int = 300, warmup: int = 5) -> dict:
     """A coupled scene on the cuda backend (module docstring); scene: a validated scene (default
     case B at the paper's settings on a freshly poured bed). Returns the report."""
-    from .backends.cuda import fluid as cf, ibm as ck, reduce as cr
+    from .backends.cuda import fluid as cf, forcing as cfo, ibm as ck, reduce as cr
     from .coupling.stepper import Stepper
     from .run import checkpoint as ckpt
     from .run.recorder import Recorder
@@ -208,7 +209,7 @@ def profile(out: Path, scene: dict | None = None, steps: int = 300, warmup: int 
 
     def per_step():
         n = max(1, steps // 10)
-        with counting([cf, ck, cr]) as c:
+        with counting([cf, cfo, ck, cr]) as c:
             st(n)
         return {"launches": {k: v / n for k, v in sorted(c["launches"].items())},
                 "launches_total": sum(c["launches"].values()) / n, "to_device": c["to_device"] / n,

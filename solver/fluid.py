@@ -1,6 +1,6 @@
 """The D3Q19 lattice-Boltzmann fluid: state, parameters and the order of kernel calls.
 
-Method (paper Sec. III uses Somers' scheme; see solver/backends/cpu/fluid.py for why we use TRT):
+Method (paper Sec. III uses Somers' scheme; see solver/backends/kernels/trt.py for why we use TRT):
 two-relaxation-time collision (Ginzburg et al. 2008) with magic parameter Lambda = 3/16 by
 default, or BGK; Guo et al. (2002) second-order forcing; halfway bounce-back walls at z = 0 and
 z = nz with Ladd's moving-wall term; periodic in x and y. Cell (i, j, k) has its centre at

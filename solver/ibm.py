@@ -42,7 +42,7 @@ only: u* is computed at the nodes the points can reach and the force field is cl
 the previous step spread. The spheres stay on the host: their centres and velocities go to the
 backend once per step, the force and torque on them come back once.
 
-Blocks (the CPU backend; solver/backends/cpu/ibm_blocks.py). The supports of one sphere's points
+Blocks (the CPU backend's step; solver/backends/cpu/forcing.py, kernels in ibm_blocks.py). The supports of one sphere's points
 lie in a box of at most (ceil(2 a_g) + m)^3 nodes, so the step works sphere by sphere and slab
 by slab (a few z-planes): the points, their weights and their order by support plane, per sphere;
 the force field cleared where the previous step spread, the point volumes spread and u* computed
@@ -52,8 +52,14 @@ slab. Four parallel regions a step for one forcing pass instead of one per array
 whole-grid scan, and a sphere that has not moved (a glued one) keeps its points. The sums are
 those of the point-by-point kernels in another order (a node's force sphere by sphere), equal to
 round-off (tests/unit/backends/test_ibm_blocks.py) and independent of the thread count and the
-slab width. The point-by-point kernels stay the CUDA backend's forcing and the CPU's
-reference (`blocks=False`; the bench times both).
+slab width. The point-by-point kernels stay the CPU's reference (`blocks=False`; the bench
+times both).
+
+Device (the CUDA backend's step; solver/backends/cuda/forcing.py). Like Blocks, it owns its work arrays: the points, their supports and the marks of the nodes they reach in one
+launch; the clearing of the previous step's marks and u* at this step's in one; interpolation,
+row-sum scale, correction and (last pass) the force and torque on each sphere in one, a block per
+sphere; the two spreads with atomics. The sphere state goes over packed in one copy and the force
+and torque come back in one. The point-by-point kernels are its reference (`blocks=False`).
 """
 from __future__ import annotations
 
@@ -89,12 +95,16 @@ class SphereBoundary:
         self.B = None
         self._n = None
         self._grid = None
+        # the backend's own forcing step (its forcing.py), made for a sphere count and a grid, with
+        # the key it was made for; backend_step: whether force() runs it
+        self.backend_step = False
+        self.step = self._step_key = None
 
     def _allocate(self, n_spheres, fluid):
+        """The point-by-point forcing's work arrays (the reference: module docstring)."""
         B = fluid.backend
         if self.B is not B:
             self.B = B
-            self.on_blocks = self.blocks and getattr(B, "sphere_blocks", False)
             self._n = self._grid = None
             self.normals_d = B.to_device(self.normals)
             # no scalar fields to interpolate beside the velocity
@@ -110,40 +120,21 @@ class SphereBoundary:
             self.dF = B.empty((N, 3))
             self.i0 = B.empty((N, 3), dtype=np.int64)
             self.wts = B.empty((N, 3, self.m))
-            self.order = B.empty(0 if self.on_blocks else N, dtype=np.int64)
+            self.order = B.empty(N, dtype=np.int64)
             # plain forcing scales every point by 1; row-sum scaling fills this each step
             self.scale = B.to_device(np.ones(N))
             self.rows = B.empty((N, 1 if self.forcing.scaled else 0))
             self.F_d = B.empty((n_spheres, 3))
             self.T_d = B.empty((n_spheres, 3))
-            if self.on_blocks:
-                bn = self.bn = B.block_size(self.a_g, self.m)
-                self.origin = B.zeros((n_spheres, 3), dtype=np.int64)
-                self.extent = B.zeros((n_spheres, 3), dtype=np.int64)
-                self.sorder = B.empty(n_spheres, dtype=np.int64)
-                # each sphere's points by the first plane of their support
-                self.porder = B.empty(N, dtype=np.int64)
-                self.pstart = B.zeros((n_spheres, bn + 1), dtype=np.int64)
-                # position and velocities of each sphere at the last step (unchanged: reuse its points)
-                self.last_state = B.to_device(np.full((n_spheres, 9), np.nan))
             self._n = n_spheres
         grid = (fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic)
         if self._grid != grid:
             nb = fluid.nz if fluid.z_periodic else fluid.nz + self.m - 1
             self.starts = B.empty(nb + 1, dtype=np.int64)
-            self.mask = B.zeros((0, 0, 0) if self.on_blocks else (fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
+            self.mask = B.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
             self.ustar = B.zeros((3, fluid.nz, fluid.ny, fluid.nx))
             # the spread point volumes, only where the scaling needs them
             self.aux = B.zeros((1 if self.forcing.scaled else 0, fluid.nz, fluid.ny, fluid.nx))
-            if self.on_blocks:
-                # the x-range of each lattice row the previous step's boxes covered, and this step's
-                # (all uncovered: lo = nx >= hi = 0)
-                self.rows_covered = []
-                for _ in range(2):
-                    r = np.zeros((2, fluid.nz, fluid.ny), dtype=np.int64)
-                    r[0] = fluid.nx
-                    self.rows_covered.append(B.to_device(r, dtype=np.int64))
-                self.sstarts = B.empty((fluid.nz if fluid.z_periodic else fluid.nz + self.bn - 1) + 1, dtype=np.int64)
             B.copy_into(fluid.field, 0.0)
             self._grid = grid
 
@@ -210,11 +201,12 @@ class SphereBoundary:
         is true: it costs one more interpolation)."""
         if fluid.force_mode != "field":
             raise ValueError("the fluid needs a force field (Fluid(force_field=True)) for the immersed boundary")
+        if self.blocks:
+            return self._force_by_backend(fluid, x, v, w, rho, residual)
+        self.backend_step = False
         self._allocate(len(x), fluid)
         B = self.B
         x, v, w = B.to_device(x), B.to_device(v), B.to_device(w)
-        if self.on_blocks:
-            return self._force_on_blocks(fluid, x, v, w, rho, residual)
         zp = fluid.z_periodic
         B.surface_state(x, v, w, self.normals_d, self.a_g, self.X, self.Us)
         B.support_weights(self.X, self.kind, self.i0, self.wts)
@@ -236,34 +228,14 @@ class SphereBoundary:
         B.sphere_totals(self.FL, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d)
         return np.array(B.to_host(self.F_d)), np.array(B.to_host(self.T_d)), res
 
-    def _force_on_blocks(self, fluid, x, v, w, rho, residual):
-        """force() on per-sphere blocks (module docstring, 'Blocks'): four parallel regions for
-        one forcing pass, two more for each further pass."""
-        B = self.B
-        zp = fluid.z_periodic
-        prev, cur = self.rows_covered
-        bad = B.ibm_points(x, v, w, self.normals_d, self.a_g, self.kind, self.bn, self.X, self.Us, self.i0, self.wts,
-                           self.origin, self.extent, self.porder, self.pstart, self.last_state)
-        if bad:
-            raise FloatingPointError(f"{bad} sphere(s) with a non-finite position or a surface beyond its block: "
-                                     f"positions {np.asarray(x)[np.asarray(self.extent)[:, 0] == 0].tolist()[:4]}")
-        # spheres bucketed by their box's first plane as points are by their support's (a box is
-        # a support of bn planes), so a plane finds the boxes that may cover it
-        B.bucket_by_plane(self.origin, self.bn, fluid.nz, zp, self.sorder, self.sstarts)
-        B.ibm_cover_rows(self.origin, self.extent, fluid.nx, zp, cur)
-        boxes = (self.i0, self.wts, self.porder, self.pstart, self.origin, self.extent, self.sorder, self.sstarts, zp,
-                 self.bn)
-        B.ibm_prepare(fluid.h, prev, cur, fluid.field, self.aux, self.dV, *boxes, fluid.uwall, fluid.g, self.ustar)
-        self.rows_covered.reverse()  # this step's rows are the next step's previous ones
-        for it in range(self.iterations):
-            B.ibm_correct(self.ustar if it == 0 else fluid.field, self.aux, it == 0, zp, self.origin, self.extent,
-                          self.i0, self.wts, self.Us, self.Ustar, self.Uf, self.scale, self.fraction, 2.0 * rho,
-                          0.5 / rho, self.FL, self.dF, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d,
-                          it == self.iterations - 1)
-            B.ibm_spread(self.dF, self.dV, *boxes, fluid.field)
-        res = None
-        if residual:
-            # the point-by-point interpolation reads the same supports (i0, wts)
-            B.interpolate(fluid.field, self._none, self.i0, self.wts, zp, self.Uf, self._none_out)
-            res = B.residual(self.Us, self.Ustar, self.Uf, 0.5 / rho)
-        return np.array(B.to_host(self.F_d)), np.array(B.to_host(self.T_d)), res
+    def _force_by_backend(self, fluid, x, v, w, rho, residual):
+        """force() by the backend's own forcing step (module docstring, 'Blocks' and 'Device'),
+        which owns its work arrays and is made again when the sphere count or the grid changes
+        (the point-by-point arrays are dropped: the next reference step makes its own)."""
+        key = (len(x), fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic, id(fluid.backend), id(fluid.field))
+        if self._step_key != key:
+            self.step = fluid.backend.sphere_forcing(self, len(x), fluid)
+            self._step_key = key
+            self.B = self._n = self._grid = None
+        self.backend_step = True
+        return self.step.force(fluid, np.asarray(x), np.asarray(v), np.asarray(w), rho, residual)

@@ -23,8 +23,16 @@ import subprocess
 import sys
 from pathlib import Path
 
-# a free sphere settling onto a fixed one and a third beside them, between moving walls: every
-# forcing kernel (row-sum scaling, one iteration), collisions and lubrication within two steps
+from .backends.kernels.generated import load_path
+
+# the modules of emitted kernels (solver/backends/kernels/generated.py names them so), and the
+# emitter whose kernels they hold
+GENERATED = "solver_generated_"
+EMITTER = "solver.backends.cuda.codegen"
+
+# a free sphere settling onto a fixed one and a third beside them, between moving walls: the
+# forcing step's kernels (row-sum scaling, one iteration), collisions and lubrication within two
+# steps (the point-by-point reference forcing is launched beside it: record)
 SCENE = "sphere_shear"
 SCENE_SET = [
     "domain.nx=12", "domain.ny=12", "domain.nz=16", "particles.radius=3.0", "particles.gravity=[0, 0, -2e-5]",
@@ -67,6 +75,11 @@ def record(out: Path) -> dict:
         if not (self._device or sim._kernel_context):
             key = f"{self.fn.__module__}:{self.fn.__name__}"
             sig = [_describe(a) for a in args]
+            if self.fn.__module__.startswith(GENERATED):
+                # an emitted kernel (solver/backends/cuda/codegen.py): one module per specialisation,
+                # named by the file the compile step imports again
+                key = f"{EMITTER}:{self.fn.__name__}"
+                sig = [["module", self.fn.__code__.co_filename]] + sig
             if sig not in seen.setdefault(key, []):
                 seen[key].append(sig)
         return old(self, *args)
@@ -76,12 +89,19 @@ def record(out: Path) -> dict:
         import numpy as np
 
         from .backends import get_backend
+        from .config.settings import Forcing
         from .fluid import Fluid
+        from .ibm import SphereBoundary
         from .run.loop import run_scene
         from .scene import load_scene
 
         run_scene(load_scene(SCENE, SCENE_SET), progress=False)
         Fluid((6, 5, 7), 0.1, dtype="float32", z_periodic=True, body_force=(1e-5, 0.0, 0.0), backend="cuda").step(1)
+        # the point-by-point forcing, the device step's reference, with and without row-sum scaling
+        fl = Fluid((12, 10, 12), 0.1, force_field=True, backend="cuda")
+        for section in ({"iterations": 2}, {"iterations": 1, "scaling": "row_sum"}):
+            ib = SphereBoundary(2.6, Forcing.from_section(section), blocks=False)
+            ib.force(fl, np.array([[5.3, 4.9, 3.2]]), np.array([[0.004, 0.0, 0.0]]), np.array([[0.0, 0.001, 0.0]]))
         B = get_backend("cuda")
         a, b = B.to_device(np.ones(256)), B.zeros(256)
         B.memory.copy[2, 128](a, b)  # the bench's bandwidth copy
@@ -94,11 +114,12 @@ def record(out: Path) -> dict:
 
 
 def defined_kernels() -> list[str]:
-    """Every kernel (not device function) of the cuda backend's modules, as module:name."""
+    """Every kernel (not device function) of the cuda backend's modules, and those its emitter
+    generates (EMITTER:name), as module:name."""
     import importlib
 
-    names = []
-    for m in ("fluid", "ibm", "reduce", "memory"):
+    names = [f"{EMITTER}:{k}" for k in importlib.import_module(EMITTER).KERNELS]
+    for m in ("fluid", "forcing", "ibm", "reduce", "memory"):
         mod = importlib.import_module(f"solver.backends.cuda.{m}")
         for name, k in vars(mod).items():
             fn = getattr(k, "py_func", None)
@@ -135,10 +156,14 @@ def compile_all(launches: dict, cc: tuple[int, int]) -> dict:
     try:
         for key, sigs in sorted(launches.items()):
             mod, name = key.split(":")
-            k = getattr(importlib.import_module(mod), name)
             r = {"signatures": len(sigs), "ok": True, "ptx_bytes": 0}
             for sig in sigs:
                 try:
+                    if sig[0][0] == "module":  # an emitted kernel: the module the run launched it from
+                        k = getattr(load_path(sig[0][1]), name)
+                        sig = sig[1:]
+                    else:
+                        k = getattr(importlib.import_module(mod), name)
                     ptx, _ = cuda.compile_ptx(k.py_func, tuple(_numba_type(d) for d in sig), cc=cc,
                                               fastmath=bool(k.targetoptions.get("fastmath", False)))
                     r["ptx_bytes"] += len(ptx)

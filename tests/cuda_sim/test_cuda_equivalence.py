@@ -1,8 +1,10 @@
 """Each CUDA kernel against its CPU counterpart, and a short coupled bed on both backends.
 
-Bounds (float64): the fluid kernels do the same arithmetic in the same order as the CPU reference
-kernel, where the generated CPU kernel sums the populations in another order: round-off of a few
-1e-16 relative on populations of order 1e-2, so 1e-15 absolute. The immersed boundary's spreading
+Bounds (float64): the stream-collide of both backends is emitted from the one cell of
+solver/backends/kernels/trt.py, the same operations in the same order, but the CPU's compiler
+contracts products and sums into fused multiply-adds (fastmath 'contract') and the simulator does
+not: a few ulp of populations of order 1e-2 (2e-18 each) per step, three steps, so 2e-17 absolute
+(measured 1.7e-18). The moments kernels sum in the same order: 1e-15. The immersed boundary's spreading
 adds with atomics in an order that varies (solver/backends/cuda/ibm.py): the spread field and the
 forces agree to 1e-12 relative. A coupled run carries these round-off differences through the
 collisions and lubrication of a few steps: 1e-12 in positions and velocities (measured: below
@@ -44,19 +46,19 @@ def _fluids(z_periodic, force, dtype="float64", seed=1):
 @pytest.mark.parametrize("force", ["none", "uniform", "field"])
 def test_fluid_step_moments_and_mass_match_the_cpu(z_periodic, force):
     cpu, gpu = _fluids(z_periodic, force)
-    assert np.abs(cpu.populations() - gpu.populations()).max() < 1e-15
+    assert np.abs(cpu.populations() - gpu.populations()).max() < 2e-17
     (r0, u0), (r1, u1) = cpu.macroscopic(), gpu.macroscopic()
     assert np.abs(r0 - r1).max() < 1e-15 and np.abs(u0 - u1).max() < 1e-15
     assert gpu.mass() == pytest.approx(cpu.mass(), rel=1e-15)
 
 
 def test_float32_populations_match_within_float32_round_off():
-    """float32 lattices: the CPU computes in float32, the GPU kernel in float64 and rounds the
-    result, so they differ by float32 round-off of the populations (6e-8 relative, on values of
-    order 1e-2, over three steps): 1e-8 absolute."""
+    """float32 lattices: both backends compute the emitted cell in float32, the CPU's products and
+    sums contracted into fused multiply-adds: a few float32 ulp of the populations (9.3e-10 at
+    1e-2) over three steps, 5e-9 absolute (measured 9.3e-10, one ulp)."""
     cpu, gpu = _fluids(False, "field", "float32")
     assert gpu.populations().dtype == np.float32
-    assert np.abs(cpu.populations().astype(float) - gpu.populations()).max() < 1e-8
+    assert np.abs(cpu.populations().astype(float) - gpu.populations()).max() < 5e-9
 
 
 def test_stability_guard_counts_the_same_cells():
@@ -69,23 +71,29 @@ def test_stability_guard_counts_the_same_cells():
 @pytest.mark.parametrize("section", [{"iterations": 2}, {"iterations": 1, "scaling": "row_sum"}],
                          ids=["2-plain-passes", "row-sum"])
 def test_immersed_boundary_forcing_matches_the_cpu(section):
-    """A translating and rotating sphere near a moving wall: force, torque, no-slip residual and
-    the spread field on both backends."""
+    """Two spheres near a moving wall, translating and rotating, one with its support on the
+    bottom wall and one across the periodic x boundary: force, torque, no-slip residual and the
+    spread field on the CPU (its blocks), on the GPU's own forcing step (cuda/forcing.py: a block
+    per sphere, its totals summed in a tree) and on the GPU's point-by-point kernels, over two
+    steps (the second clears what the first spread, through the other of the device step's two
+    masks; the coupled runs below go on for four)."""
     res = []
-    for b in ("cpu", "cuda"):
+    for b, blocks in (("cpu", True), ("cuda", True), ("cuda", False)):
         fl = Fluid((12, 10, 12), 0.1, wall_velocity_top=(0.02, 0.0), force_field=True, backend=b)
-        ib = SphereBoundary(2.6, Forcing.from_section(section))
-        x = np.array([[5.3, 4.9, 3.2]])  # its support reaches the bottom wall
-        v = np.array([[0.004, -0.002, 0.001]])
-        w = np.array([[0.0, 0.001, -0.0005]])
+        ib = SphereBoundary(2.6, Forcing.from_section(section), blocks=blocks)
+        x = np.array([[5.3, 4.9, 3.2], [11.1, 5.5, 8.4]])
+        v = np.array([[0.004, -0.002, 0.001], [-0.003, 0.0, 0.002]])
+        w = np.array([[0.0, 0.001, -0.0005], [0.0005, 0.0, 0.001]])
         for _ in range(2):
             F, T, r = ib.force(fl, x, v, w)
             fl.step()
+        assert ib.backend_step == blocks
         res.append((F, T, r, fl.backend.to_host(fl.field).copy()))
-    (F0, T0, r0, f0), (F1, T1, r1, f1) = res
-    assert np.allclose(F1, F0, rtol=1e-12, atol=0) and np.allclose(T1, T0, rtol=1e-12, atol=0)
-    assert r1 == pytest.approx(r0, rel=1e-12)
-    assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
+    F0, T0, r0, f0 = res[0]
+    for F1, T1, r1, f1 in res[1:]:
+        assert np.allclose(F1, F0, rtol=1e-12, atol=0) and np.allclose(T1, T0, rtol=1e-12, atol=0)
+        assert r1 == pytest.approx(r0, rel=1e-12)
+        assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
 
 
 # two free spheres close to a fixed one and to each other, between walls: collisions and

@@ -140,7 +140,7 @@ def _pair_in_flow(scaling, uniform_scale=None, steps=300):
     for s in range(steps):
         _, _, r = ib.force(fl, x, zero, zero)
         if uniform_scale is not None:
-            ib.scale[:] = uniform_scale  # plain forcing keeps the scale it is given
+            ib.step.scale[:] = uniform_scale  # plain forcing keeps the scale it is given (the step's own)
         fl.step()
         if s % 100 == 99:
             out.append(r / fl.macroscopic()[1][0].mean())
@@ -158,7 +158,7 @@ def test_row_sum_scaling_accounts_for_a_neighbour_and_stays_stable_at_contact():
     residual/U after 300 steps: 1.25% against 4.9%)."""
     ib, scaled = _pair_in_flow("row_sum")
     n = len(ib.normals)
-    s0, ny = ib.scale[:n], ib.normals[:, 1]
+    s0, ny = ib.step.scale[:n], ib.normals[:, 1]
     facing, away = s0[ny > 0.95], s0[ny < -0.95]
     assert facing.mean() < 0.8 * away.mean()
     assert 1.6 < away.mean() < 2.0

@@ -1,8 +1,9 @@
 """The CPU backend: numba kernels on host arrays, in parallel over the machine's cores
-(fluid.py: stream-collide reference and moments; codegen.py: the generated stream-collide the
-runs use; ibm_blocks.py: the immersed boundary on per-sphere blocks, the runs' forcing; ibm.py:
-the point-by-point forcing, its reference; reduce.py: stability, mass, residual; memory.py: the
-bench's STREAM copies). solver/backends/cuda/ holds the same files for a GPU."""
+(codegen.py: the stream-collide, emitted from the cell of ../kernels/trt.py; fluid.py: its row
+gather, moments, equilibrium; forcing.py and ibm_blocks.py: the immersed boundary's step on
+per-sphere blocks, the runs' forcing; ibm.py: the point-by-point forcing, its reference;
+reduce.py: stability, mass, residual; memory.py: the bench's STREAM copies).
+solver/backends/cuda/ holds the same files for a GPU."""
 from __future__ import annotations
 
 import numba
@@ -10,9 +11,9 @@ import numpy as np
 
 from . import fluid as F
 from . import ibm as K
-from . import ibm_blocks as KB
 from . import memory, reduce
 from .codegen import stream_collide_kernel
+from .forcing import BlockForcing
 
 
 class CpuBackend:
@@ -22,8 +23,6 @@ class CpuBackend:
 
     name = "cpu"
     memory = memory
-    # the immersed boundary runs on per-sphere blocks (ibm_blocks.py; solver/ibm.py, 'Blocks')
-    sphere_blocks = True
 
     # ---------------------------------------------------------------- arrays
     def empty(self, shape, dtype=np.float64):
@@ -51,11 +50,11 @@ class CpuBackend:
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):
         return stream_collide_kernel(shape, force, dtype, omega_p, omega_m)
 
-    def moments(self, *args):
-        return F.moments(*args)
+    def moments(self, h, z_periodic, uwall, g, use_field, field, rho, u):
+        F.moments(h, z_periodic, uwall, g, use_field, field, rho, u)
 
-    def equilibrium(self, *args):
-        return F.equilibrium(*args)
+    def equilibrium(self, rho, u, h):
+        F.equilibrium(rho, u, h)
 
     def stability(self, rho, u, umax) -> int:
         return reduce.stability(rho, u, umax)
@@ -64,35 +63,35 @@ class CpuBackend:
         return reduce.total(h)
 
     # ---------------------------------------------------------------- immersed boundary
-    def surface_state(self, *args):
-        K.surface_state(*args)
+    def surface_state(self, xc, vc, wc, normals, radius, X, Us):
+        K.surface_state(xc, vc, wc, normals, radius, X, Us)
 
-    def support_weights(self, *args):
-        K.support_weights(*args)
+    def support_weights(self, X, kind, i0, wts):
+        K.support_weights(X, kind, i0, wts)
 
-    def bucket_by_plane(self, *args):
-        K.bucket_by_plane(*args)
+    def bucket_by_plane(self, i0, m, nz, z_periodic, order, starts):
+        K.bucket_by_plane(i0, m, nz, z_periodic, order, starts)
 
     def clear_marked(self, mask, field, aux):
         K.clear_marked(mask, field, aux, numba.get_num_threads())
 
-    def mark_supports(self, *args):
-        K.mark_supports(*args)
+    def mark_supports(self, i0, m, z_periodic, mask):
+        K.mark_supports(i0, m, z_periodic, mask)
 
     def velocity_at_marked(self, h, mask, z_periodic, uwall, g, u_out):
         K.velocity_at_marked(h, mask, z_periodic, uwall, g, u_out, numba.get_num_threads())
 
-    def spread(self, F_, dV, i0, wts, z_periodic, order, starts, field):
-        K.spread(F_, dV, i0, wts, z_periodic, order, starts, field, numba.get_num_threads())
+    def spread(self, F, dV, i0, wts, z_periodic, order, starts, field):
+        K.spread(F, dV, i0, wts, z_periodic, order, starts, field, numba.get_num_threads())
 
-    def interpolate(self, *args):
-        K.interpolate(*args)
+    def interpolate(self, u, aux, i0, wts, z_periodic, out, out_aux):
+        K.interpolate(u, aux, i0, wts, z_periodic, out, out_aux)
 
-    def correction(self, *args):
-        K.correction(*args)
+    def correction(self, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
+        K.correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF)
 
-    def sphere_totals(self, *args):
-        K.sphere_totals(*args)
+    def sphere_totals(self, FL, dV, normals, radius, F, T):
+        K.sphere_totals(FL, dV, normals, radius, F, T)
 
     def row_scale(self, fraction, rows, scale):
         """s_L = fraction / (M 1)_L (solver/ibm.py, 'Row-sum scaling')."""
@@ -101,26 +100,8 @@ class CpuBackend:
     def residual(self, Us, Ustar, Uf, half_inv_rho) -> float:
         return reduce.residual(Us, Ustar, Uf, half_inv_rho)
 
-    # ---------------------------------------------------------------- immersed boundary on blocks
-    block_size = staticmethod(KB.block_size)
-
-    def ibm_points(self, *args) -> int:
-        return KB.points_and_boxes(*args, numba.get_num_threads())
-
-
-    def ibm_cover_rows(self, *args):
-        KB.cover_rows(*args)
-
-    def ibm_prepare(self, h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic,
-                    bn, uwall, g, ustar):
-        nt = numba.get_num_threads()
-        KB.prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts,
-                         z_periodic, bn, uwall, g, ustar, KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
-
-    def ibm_correct(self, *args):
-        KB.correct(*args, numba.get_num_threads())
-
-    def ibm_spread(self, F_, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field):
-        nt = numba.get_num_threads()
-        KB.spread_slabs(F_, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field,
-                        KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
+    # ---------------------------------------------------------------- the forcing step, on blocks
+    def sphere_forcing(self, boundary, n_spheres, fluid):
+        """The forcing of `boundary` (solver.ibm.SphereBoundary) for n_spheres on fluid's grid,
+        with its own work arrays, on per-sphere blocks (forcing.py); its .force() is the boundary's."""
+        return BlockForcing(boundary, n_spheres, fluid)

@@ -1,27 +1,19 @@
-"""CPU (numba) kernels of the D3Q19 fluid: fused pull-stream + TRT/BGK collide, and moments.
+"""CPU (numba) kernels of the D3Q19 fluid beside the stream-collide (which
+solver/backends/cpu/codegen.py emits from the cell of solver/backends/kernels/trt.py): the row
+gather that kernel streams with, the moments and the equilibrium.
 
 Storage convention (shared by every backend): populations are stored as deviations from the
 rest equilibrium, h_q = f_q - w_q, in an array h[q, z, y, x] with x contiguous. Storing
 deviations keeps float32 round-off relative to the small non-equilibrium part instead of
 to w_q (the "zero-centred" storage of lbmpy/waLBerla); rho = 1 + sum_q h_q.
 
-h holds post-collision populations f*(t). One call of `stream_collide` pulls f*(t) from the
-neighbours (periodic in x and y; periodic or halfway bounce-back walls in z), which gives the
-pre-collision f(t+1); it computes the moments, collides with the two-relaxation-time (TRT)
-operator and the Guo et al. (2002) forcing term, and writes f*(t+1) to the second lattice.
-
-Each (z, y) row is first gathered into a small row buffer with contiguous shifted copies, then
-collided in loops over x that LLVM vectorizes; memory traffic is one read and one write of each
-population per cell update (304 bytes in float64).
-
-Why not Somers' scheme (used in the paper)? Somers' (1993) scheme is a moment-space
-(regularized, MRT-like) method without published code; the TRT operator with the Guo forcing is
-its open, well-analysed equivalent for this purpose: second order in space, with the wall
-location of halfway bounce-back fixed independently of viscosity when Lambda = 3/16 (Ginzburg
-& d'Humieres 2003), which is the property that matters for a wall-bounded shear flow.
+h holds post-collision populations f*(t). Pulling f*(t) from the neighbours (periodic in x and
+y; periodic or halfway bounce-back walls in z) gives the pre-collision f(t+1), whose moments the
+collision and the immersed boundary use. Each (z, y) row is gathered into a small row buffer
+with contiguous shifted copies, then worked on in loops over x that LLVM vectorizes.
 
 Kernels here are plain functions of arrays and scalars; orchestration (which kernels, in what
-order) lives in solver/fluid.py; solver/backends/cuda/fluid.py holds the same step for a GPU.
+order) lives in solver/fluid.py; solver/backends/cuda/fluid.py holds the same for a GPU.
 """
 from __future__ import annotations
 
@@ -127,64 +119,6 @@ def _row_state(h, z, y, buf, z_periodic, uwall, g, use_field, field, rows):
     _gather_row(h, z, y, buf, z_periodic, uwall)
     _row_force(z, y, g, use_field, field, rows[4], rows[5], rows[6])
     _row_moments(buf, rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6])
-
-
-@njit(parallel=True, boundscheck=False)
-def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, uwall, g, use_field, field):
-    """One lattice-Boltzmann step h_in -> h_out (post-collision to post-collision).
-
-    TRT (Ginzburg 2005): for each opposite pair (q, qb) with f+- = (f_q +- f_qb)/2,
-      f*_q = f_q - omega_p (f+ - feq+) - omega_m (f- - feq-) + (1 - omega_p/2) S+ + (1 - omega_m/2) S-,
-    feq the second-order equilibrium w_q rho (1 + 3 c.u + 9/2 (c.u)^2 - 3/2 u^2) and
-    S = w_q [3 (c - u) + 9 (c.u) c] . F the Guo forcing term split into even (S+) and odd (S-)
-    parts. BGK is the special case omega_m = omega_p.
-
-    g: uniform body-force density (3,); field: a force-density field (3, nz, ny, nx) added
-    when use_field is true (the immersed boundary's forcing).
-    """
-    nq, nz, ny, nx = h_in.shape
-    kp = 1.0 - 0.5 * omega_p
-    km = 1.0 - 0.5 * omega_m
-    for z in prange(nz):
-        buf = np.empty((nq, nx), dtype=h_in.dtype)
-        rows = np.empty((9, nx))
-        drho, ux, uy, uz, fx, fy, fz, usq, uf = rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6], rows[7], rows[8]
-        for y in range(ny):
-            _row_state(h_in, z, y, buf, z_periodic, uwall, g, use_field, field, rows)
-            for x in range(nx):
-                usq[x] = ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x]
-                uf[x] = ux[x] * fx[x] + uy[x] * fy[x] + uz[x] * fz[x]
-            # rest population: only even parts
-            w0 = W[0]
-            b0 = buf[0]
-            o0 = h_out[0, z, y]
-            for x in range(nx):
-                rho = 1.0 + drho[x]
-                feq = w0 * (drho[x] - 1.5 * rho * usq[x])
-                s = -3.0 * w0 * uf[x]
-                o0[x] = b0[x] - omega_p * (b0[x] - feq) + kp * s
-            for q in range(1, nq, 2):
-                qb = q + 1
-                w = W[q]
-                cx = FCX[q]
-                cy = FCY[q]
-                cz = FCZ[q]
-                bq = buf[q]
-                bb = buf[qb]
-                oq = h_out[q, z, y]
-                ob = h_out[qb, z, y]
-                for x in range(nx):
-                    rho = 1.0 + drho[x]
-                    cu = cx * ux[x] + cy * uy[x] + cz * uz[x]
-                    cf = cx * fx[x] + cy * fy[x] + cz * fz[x]
-                    ep = w * (drho[x] + rho * (4.5 * cu * cu - 1.5 * usq[x]))
-                    em = 3.0 * w * rho * cu
-                    fq = bq[x]
-                    fb = bb[x]
-                    dp = kp * w * (9.0 * cu * cf - 3.0 * uf[x]) - omega_p * (0.5 * (fq + fb) - ep)
-                    dm = km * 3.0 * w * cf - omega_m * (0.5 * (fq - fb) - em)
-                    oq[x] = fq + dp + dm
-                    ob[x] = fb + dp - dm
 
 
 @njit(parallel=True, boundscheck=False)

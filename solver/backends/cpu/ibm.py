@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ..kernels.ibm import (correct_point, interp_point, plane as _plane, point_force, sphere_total, support_nodes,
+from ..kernels.ibm import (correct_point, interpolate_at, plane as _plane, sphere_total, spread_point,
                           support_point, surface_point, wrapped as _wrapped)
 from ..kernels.tables import FCX as CXF, FCY as CYF, FCZ as CZF
 from .fluid import _gather_row
@@ -177,13 +177,7 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
         jj = np.empty(4, dtype=np.int64)
         kk = np.empty(4, dtype=np.int64)
         for L in range(blk * BLOCK, min(n, (blk + 1) * BLOCK)):
-            support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
-            s0, s1, s2, sa = interp_point(u, aux, na, L, wts, ii, jj, kk, m)
-            out[L, 0] = s0
-            out[L, 1] = s1
-            out[L, 2] = s2
-            if na > 0:
-                out_aux[L, 0] = sa
+            interpolate_at(L, u, aux, na, i0, wts, m, nx, ny, nz, z_periodic, ii, jj, kk, out, out_aux)
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
@@ -211,24 +205,7 @@ def spread(F, dV, i0, wts, z_periodic, order, starts, field, nt):
         for kk in range(lo, z1):
             bk = kk % nz if z_periodic else kk + m - 1
             for p in range(starts[bk], starts[bk + 1]):
-                L = order[p]
-                f0, f1, f2 = point_force(F, L, dV, nc)
-                _wrapped(i0[L, 0], m, nx, ii)
-                _wrapped(i0[L, 1], m, ny, jj)
-                for a in range(m):
-                    k = _plane(i0[L, 2] + a, nz, z_periodic)
-                    if k < z0 or k >= z1:
-                        continue
-                    for b in range(m):
-                        j = jj[b]
-                        wzy = wts[L, 2, a] * wts[L, 1, b]
-                        for c in range(m):
-                            i = ii[c]
-                            d = wzy * wts[L, 0, c]
-                            field[0, k, j, i] += d * f0
-                            if nc == 3:
-                                field[1, k, j, i] += d * f1
-                                field[2, k, j, i] += d * f2
+                spread_point(order[p], F, dV, nc, i0, wts, m, nx, ny, nz, z_periodic, z0, z1, ii, jj, field)
 
 
 @njit(cache=True, parallel=True)

@@ -1,5 +1,5 @@
-"""The CUDA backend: numba-cuda kernels on an NVIDIA GPU (fluid.py, ibm.py, reduce.py, memory.py:
-the same files as solver/backends/cpu/). The lattice, the force field, the moments and the
+"""The CUDA backend: numba-cuda kernels on an NVIDIA GPU (fluid.py, codegen.py, ibm.py, reduce.py,
+memory.py: the same files as solver/backends/cpu/). The lattice, the force field, the moments and the
 surface points live on the GPU; the spheres stay on the host (their update is a fraction of a
 millisecond for the paper's 286), so each step sends their centres and velocities over and brings
 the force and torque on them back, in one place (solver/ibm.py). Kernel launches return at once:
@@ -18,6 +18,8 @@ from numba import cuda
 from . import fluid as F
 from . import ibm as K
 from . import memory, reduce
+from .codegen import stream_collide_kernel
+from .forcing import DeviceForcing
 
 TPB = 128  # threads per block
 
@@ -71,13 +73,10 @@ class CudaBackend:
     # ---------------------------------------------------------------- fluid
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):
         nx, ny, nz = (int(n) for n in shape)
-        blocks = _blocks(nx * ny * nz)
-        use_field = force == "field"
-        kern = F.stream_collide[blocks, TPB]
+        kern = stream_collide_kernel(shape, force, dtype, omega_p, omega_m)[_blocks(nx * ny * nz), TPB]
 
         def step(h_in, h_out, z_periodic, uwall, g, field):
-            kern(h_in, h_out, float(omega_p), float(omega_m), bool(z_periodic), *_walls_and_force(uwall, g),
-                 use_field, field)
+            kern(h_in, h_out, bool(z_periodic), *_walls_and_force(uwall, g), field)
 
         return step
 
@@ -103,7 +102,7 @@ class CudaBackend:
     def support_weights(self, X, kind, i0, wts):
         K.support_weights[_blocks(X.shape[0]), TPB](X, int(kind), i0, wts)
 
-    def bucket_by_plane(self, *args):
+    def bucket_by_plane(self, i0, m, nz, z_periodic, order, starts):
         """Nothing to do: the atomics of `spread` need no ordering of the points."""
 
     def clear_marked(self, mask, field, aux):
@@ -115,8 +114,8 @@ class CudaBackend:
     def velocity_at_marked(self, h, mask, z_periodic, uwall, g, u_out):
         K.velocity_at_marked[_blocks(mask.size), TPB](h, mask, bool(z_periodic), *_walls_and_force(uwall, g), u_out)
 
-    def spread(self, F_, dV, i0, wts, z_periodic, order, starts, field):
-        K.spread[_blocks(i0.shape[0]), TPB](F_, float(dV), i0, wts, bool(z_periodic), field)
+    def spread(self, F, dV, i0, wts, z_periodic, order, starts, field):
+        K.spread[_blocks(i0.shape[0]), TPB](F, float(dV), i0, wts, bool(z_periodic), field)
 
     def interpolate(self, u, aux, i0, wts, z_periodic, out, out_aux):
         K.interpolate[_blocks(i0.shape[0]), TPB](u, aux, i0, wts, bool(z_periodic), out, out_aux)
@@ -124,11 +123,17 @@ class CudaBackend:
     def correction(self, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
         K.correction[_blocks(Us.shape[0]), TPB](Us, Ustar, Uf, float(half_inv_rho), float(two_rho), scale, FL, dF)
 
-    def sphere_totals(self, FL, dV, normals, radius, F_, T):
-        K.sphere_totals[_blocks(F_.shape[0]), TPB](FL, float(dV), normals, float(radius), F_, T)
+    def sphere_totals(self, FL, dV, normals, radius, F, T):
+        K.sphere_totals[_blocks(F.shape[0]), TPB](FL, float(dV), normals, float(radius), F, T)
 
     def row_scale(self, fraction, rows, scale):
         K.row_scale[_blocks(scale.shape[0]), TPB](float(fraction), rows, scale)
 
     def residual(self, Us, Ustar, Uf, half_inv_rho) -> float:
         return reduce.residual(Us, Ustar, Uf, half_inv_rho)
+
+    # ---------------------------------------------------------------- the forcing step, shaped for the device
+    def sphere_forcing(self, boundary, n_spheres, fluid):
+        """The forcing of `boundary` (solver.ibm.SphereBoundary) for n_spheres on fluid's grid,
+        with its own work arrays and launches (forcing.py); its .force() is the boundary's."""
+        return DeviceForcing(boundary, n_spheres, fluid)

@@ -1,14 +1,12 @@
-"""CUDA (numba-cuda) kernels of the D3Q19 fluid: the same step as solver/backends/cpu/fluid.py,
+"""CUDA (numba-cuda) kernels of the D3Q19 fluid beside the stream-collide (which
+solver/backends/cuda/codegen.py emits from the cell of solver/backends/kernels/trt.py): the pull
+of a population from its neighbour that the emitted kernel calls, the moments and the equilibrium,
 one thread per cell.
 
 Storage as on the CPU: h[q, z, y, x] = f_q - w_q (deviations from the rest equilibrium, so float32
 keeps its round-off relative to the small non-equilibrium part), x contiguous, so the 32 threads
-of a warp read and write 32 neighbouring cells of one population (coalesced). One fused kernel
-pulls the 19 populations of a cell from its neighbours (periodic in x and y, periodic or halfway
-bounce-back with Ladd's moving-wall term in z), takes the moments with the Guo half-force shift
-(the force field read in the same pass), collides with TRT and writes f*(t+1): one read and one
-write of each population per cell update. The arithmetic follows the CPU reference kernel term by
-term, in float64 registers.
+of a warp read and write 32 neighbouring cells of one population (coalesced). The moments follow
+the CPU's (solver/backends/cpu/fluid.py::moments) term by term, in float64 registers.
 """
 from __future__ import annotations
 
@@ -50,7 +48,7 @@ def pull(h, q, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty):
 @cuda.jit(device=True)
 def pulled(h, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f):
     """The 19 pre-collision populations of a cell into f, and their moments rho - 1 and
-    sum_q c_q f_q, summed in the CPU reference kernel's order."""
+    sum_q c_q f_q, summed in the CPU moments kernel's order."""
     drho = 0.0
     jx = 0.0
     jy = 0.0
@@ -71,45 +69,6 @@ def force_at(field, use_field, gx, gy, gz, x, y, z):
     if use_field:
         return gx + field[0, z, y, x], gy + field[1, z, y, x], gz + field[2, z, y, x]
     return gx, gy, gz
-
-
-@cuda.jit
-def stream_collide(h_in, h_out, omega_p, omega_m, z_periodic, ubx, uby, utx, uty, gx, gy, gz, use_field, field):
-    """One step h_in -> h_out (post-collision to post-collision), TRT with Guo forcing: see
-    solver/backends/cpu/fluid.py::stream_collide for the equations."""
-    nq, nz, ny, nx = h_in.shape
-    i = cuda.grid(1)
-    if i >= nx * ny * nz:
-        return
-    x, y, z = cell(i, nx, ny)
-    f = cuda.local.array(19, float64)
-    drho, jx, jy, jz = pulled(h_in, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f)
-    fx, fy, fz = force_at(field, use_field, gx, gy, gz, x, y, z)
-    inv = 1.0 / (1.0 + drho)
-    ux = (jx + 0.5 * fx) * inv
-    uy = (jy + 0.5 * fy) * inv
-    uz = (jz + 0.5 * fz) * inv
-    usq = ux * ux + uy * uy + uz * uz
-    uf = ux * fx + uy * fy + uz * fz
-    kp = 1.0 - 0.5 * omega_p
-    km = 1.0 - 0.5 * omega_m
-    rho = 1.0 + drho
-    w0 = W[0]
-    feq = w0 * (drho - 1.5 * rho * usq)
-    h_out[0, z, y, x] = f[0] - omega_p * (f[0] - feq) + kp * (-3.0 * w0 * uf)
-    for q in range(1, Q, 2):
-        qb = q + 1
-        w = W[q]
-        cu = FCX[q] * ux + FCY[q] * uy + FCZ[q] * uz
-        cf = FCX[q] * fx + FCY[q] * fy + FCZ[q] * fz
-        ep = w * (drho + rho * (4.5 * cu * cu - 1.5 * usq))
-        em = 3.0 * w * rho * cu
-        fq = f[q]
-        fb = f[qb]
-        dp = kp * w * (9.0 * cu * cf - 3.0 * uf) - omega_p * (0.5 * (fq + fb) - ep)
-        dm = km * 3.0 * w * cf - omega_m * (0.5 * (fq - fb) - em)
-        h_out[q, z, y, x] = fq + dp + dm
-        h_out[qb, z, y, x] = fb + dp - dm
 
 
 @cuda.jit

@@ -12,15 +12,15 @@ from __future__ import annotations
 from numba import cuda, float64, int64
 
 from ..kernels import ibm as B
-from .device import body
+from .device import atomic_add, body
 from .fluid import cell, pulled
 
 # the per-point bodies, as the CPU loops inline them (solver/backends/kernels/ibm.py)
 surface_point = body(B.surface_point)
 support_point = body(B.support_point)
 support_nodes = body(B.support_nodes)
-interp_point = body(B.interp_point)
-point_force = body(B.point_force)
+interpolate_at = body(B.interpolate_at)
+spread_point = body(B.spread_point, add=atomic_add)  # the same body, adding with atomics
 correct_point = body(B.correct_point)
 sphere_total = body(B.sphere_total)
 
@@ -44,30 +44,21 @@ def support_weights(X, kind, i0, wts):
         support_point(L, X, kind, i0, wts)
 
 
-@cuda.jit
-def clear_marked(mask, field, aux):
-    """field = aux = mask = 0 where mask is set (the previous step's supports)."""
-    nz, ny, nx = mask.shape
-    i = cuda.grid(1)
-    if i >= nx * ny * nz:
-        return
-    x, y, z = cell(i, nx, ny)
-    if mask[z, y, x]:
-        mask[z, y, x] = 0
-        field[0, z, y, x] = 0.0
-        field[1, z, y, x] = 0.0
-        field[2, z, y, x] = 0.0
-        for q in range(aux.shape[0]):
-            aux[q, z, y, x] = 0.0
+@cuda.jit(device=True)
+def clear_node(x, y, z, mask, field, aux):
+    """field = aux = mask = 0 at node (x, y, z)."""
+    mask[z, y, x] = 0
+    field[0, z, y, x] = 0.0
+    field[1, z, y, x] = 0.0
+    field[2, z, y, x] = 0.0
+    for q in range(aux.shape[0]):
+        aux[q, z, y, x] = 0.0
 
 
-@cuda.jit
-def mark_supports(i0, m, z_periodic, mask):
-    """mask = 1 on every node of every support (concurrent stores all write 1)."""
+@cuda.jit(device=True)
+def mark_point(L, i0, m, z_periodic, mask):
+    """mask = 1 on the nodes of point L's support (concurrent stores all write 1)."""
     nz, ny, nx = mask.shape
-    L = cuda.grid(1)
-    if L >= i0.shape[0]:
-        return
     ii = cuda.local.array(4, int64)
     jj = cuda.local.array(4, int64)
     kk = cuda.local.array(4, int64)
@@ -81,23 +72,49 @@ def mark_supports(i0, m, z_periodic, mask):
                 mask[k, jj[b], ii[c]] = 1
 
 
-@cuda.jit
-def velocity_at_marked(h, mask, z_periodic, ubx, uby, utx, uty, gx, gy, gz, u_out):
-    """u* = (sum_q c_q f_q + g/2) / rho at the marked nodes, from the populations the next stream
+@cuda.jit(device=True)
+def ustar_node(h, x, y, z, z_periodic, ubx, uby, utx, uty, gx, gy, gz, u_out):
+    """u* = (sum_q c_q f_q + g/2) / rho at node (x, y, z), from the populations the next stream
     delivers there (no boundary force: u* is what the forcing corrects)."""
     nq, nz, ny, nx = h.shape
-    i = cuda.grid(1)
-    if i >= nx * ny * nz:
-        return
-    x, y, z = cell(i, nx, ny)
-    if not mask[z, y, x]:
-        return
     f = cuda.local.array(19, float64)
     drho, jx, jy, jz = pulled(h, x, y, z, nx, ny, nz, z_periodic, ubx, uby, utx, uty, f)
     inv = 1.0 / (1.0 + drho)
     u_out[0, z, y, x] = (jx + 0.5 * gx) * inv
     u_out[1, z, y, x] = (jy + 0.5 * gy) * inv
     u_out[2, z, y, x] = (jz + 0.5 * gz) * inv
+
+
+@cuda.jit
+def clear_marked(mask, field, aux):
+    """field = aux = mask = 0 where mask is set (the previous step's supports)."""
+    nz, ny, nx = mask.shape
+    i = cuda.grid(1)
+    if i >= nx * ny * nz:
+        return
+    x, y, z = cell(i, nx, ny)
+    if mask[z, y, x]:
+        clear_node(x, y, z, mask, field, aux)
+
+
+@cuda.jit
+def mark_supports(i0, m, z_periodic, mask):
+    """mask = 1 on every node of every support."""
+    L = cuda.grid(1)
+    if L < i0.shape[0]:
+        mark_point(L, i0, m, z_periodic, mask)
+
+
+@cuda.jit
+def velocity_at_marked(h, mask, z_periodic, ubx, uby, utx, uty, gx, gy, gz, u_out):
+    """u* at the marked nodes (ustar_node)."""
+    nq, nz, ny, nx = h.shape
+    i = cuda.grid(1)
+    if i >= nx * ny * nz:
+        return
+    x, y, z = cell(i, nx, ny)
+    if mask[z, y, x]:
+        ustar_node(h, x, y, z, z_periodic, ubx, uby, utx, uty, gx, gy, gz, u_out)
 
 
 @cuda.jit
@@ -113,44 +130,20 @@ def interpolate(u, aux, i0, wts, z_periodic, out, out_aux):
     ii = cuda.local.array(4, int64)
     jj = cuda.local.array(4, int64)
     kk = cuda.local.array(4, int64)
-    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
-    s0, s1, s2, sa = interp_point(u, aux, na, L, wts, ii, jj, kk, m)
-    out[L, 0] = s0
-    out[L, 1] = s1
-    out[L, 2] = s2
-    if na > 0:
-        out_aux[L, 0] = sa
+    interpolate_at(L, u, aux, na, i0, wts, m, nx, ny, nz, z_periodic, ii, jj, kk, out, out_aux)
 
 
 @cuda.jit
 def spread(F, dV, i0, wts, z_periodic, field):
     """field(x) += F_L dV delta(x - X_L) with atomics (module docstring); a one-component field
     receives the point volumes dV delta(x - X_L) instead (F is not read)."""
-    nc = field.shape[0]
     nz, ny, nx = field.shape[1], field.shape[2], field.shape[3]
-    m = wts.shape[2]
     L = cuda.grid(1)
     if L >= i0.shape[0]:
         return
-    f0, f1, f2 = point_force(F, L, dV, nc)
     ii = cuda.local.array(4, int64)
     jj = cuda.local.array(4, int64)
-    kk = cuda.local.array(4, int64)
-    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
-    for a in range(m):
-        k = kk[a]
-        if k < 0:
-            continue
-        for b in range(m):
-            j = jj[b]
-            wzy = wts[L, 2, a] * wts[L, 1, b]
-            for c in range(m):
-                i = ii[c]
-                d = wzy * wts[L, 0, c]
-                cuda.atomic.add(field, (0, k, j, i), d * f0)
-                if nc == 3:
-                    cuda.atomic.add(field, (1, k, j, i), d * f1)
-                    cuda.atomic.add(field, (2, k, j, i), d * f2)
+    spread_point(L, F, dV, field.shape[0], i0, wts, wts.shape[2], nx, ny, nz, z_periodic, 0, nz, ii, jj, field)
 
 
 @cuda.jit

@@ -120,12 +120,56 @@ def interp_point(u, aux, na, L, wts, ii, jj, kk, m):
 
 
 @njit(cache=True, inline="always")
+def interpolate_at(L, u, aux, na, i0, wts, m, nx, ny, nz, z_periodic, ii, jj, kk, out, out_aux):
+    """out[L] = u (3 components) interpolated at point L over its support, and out_aux[L, 0] = aux[0]
+    there when na > 0 (ii, jj, kk: scratch for the support's node indices)."""
+    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
+    s0, s1, s2, sa = interp_point(u, aux, na, L, wts, ii, jj, kk, m)
+    out[L, 0] = s0
+    out[L, 1] = s1
+    out[L, 2] = s2
+    if na > 0:
+        out_aux[L, 0] = sa
+
+
+@njit(cache=True, inline="always")
 def point_force(F, L, dV, nc):
     """What point L spreads per unit weight: its force times its volume, F_L dV (a 3-component
     field), or its volume dV alone (a one-component field: the row sums' spreading)."""
     if nc == 3:
         return F[L, 0] * dV, F[L, 1] * dV, F[L, 2] * dV
     return dV, 0.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def add(field, c, k, j, i, v):
+    """field[c, k, j, i] += v: how a body accumulates into a field shared by points (one writer
+    per node on the CPU; a GPU's kernels swap in an atomic add: solver/backends/cuda/device.py)."""
+    field[c, k, j, i] += v
+
+
+@njit(cache=True, inline="always")
+def spread_point(L, F, dV, nc, i0, wts, m, nx, ny, nz, z_periodic, k_lo, k_hi, ii, jj, field):
+    """What point L spreads onto the planes k_lo <= k < k_hi of its support: F_L dV delta (or dV
+    delta onto a one-component field: point_force), weights z, y, x, nodes plane, row, x
+    (ii, jj: scratch for the support's columns and rows)."""
+    f0, f1, f2 = point_force(F, L, dV, nc)
+    wrapped(i0[L, 0], m, nx, ii)
+    wrapped(i0[L, 1], m, ny, jj)
+    for a in range(m):
+        k = plane(i0[L, 2] + a, nz, z_periodic)
+        if k < k_lo or k >= k_hi:
+            continue
+        for b in range(m):
+            j = jj[b]
+            wzy = wts[L, 2, a] * wts[L, 1, b]
+            for c in range(m):
+                i = ii[c]
+                d = wzy * wts[L, 0, c]
+                add(field, 0, k, j, i, d * f0)
+                if nc == 3:
+                    add(field, 1, k, j, i, d * f1)
+                    add(field, 2, k, j, i, d * f2)
 
 
 @njit(cache=True, inline="always")
@@ -140,24 +184,56 @@ def correct_point(L, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
 
 
 @njit(cache=True, inline="always")
+def correct_at(L, first, src, aux, na, i0, wts, m, nx, ny, nz, z_periodic, ii, jj, kk, Us, Ustar, Uf, scale,
+               fraction, half_inv_rho, two_rho, FL, dF):
+    """One direct-forcing pass at point L, interpolation and correction in one: on the first
+    pass src is u*, interpolated into Ustar, with (na > 0) the spread point volumes aux, whose
+    interpolation is the row sum (scale = fraction / row sum), and FL starts from 0; on a later
+    pass src is the spread force field, interpolated into Uf. Then correct_point."""
+    support_nodes(L, i0, m, nx, ny, nz, z_periodic, ii, jj, kk)
+    s0, s1, s2, sa = interp_point(src, aux, na, L, wts, ii, jj, kk, m)
+    if first:
+        Ustar[L, 0] = s0
+        Ustar[L, 1] = s1
+        Ustar[L, 2] = s2
+        if na > 0:
+            scale[L] = fraction / sa
+        for d in range(3):
+            Uf[L, d] = 0.0
+            FL[L, d] = 0.0
+    else:
+        Uf[L, 0] = s0
+        Uf[L, 1] = s1
+        Uf[L, 2] = s2
+    correct_point(L, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF)
+
+
+@njit(cache=True, inline="always")
+def point_moment(L, p, FL, dV, normals, radius):
+    """What point L (point p of its sphere) spread, F_L dV, and its moment about the centre,
+    (X_L - x_p) x F_L dV."""
+    g0 = FL[L, 0] * dV
+    g1 = FL[L, 1] * dV
+    g2 = FL[L, 2] * dV
+    r0 = radius * normals[p, 0]
+    r1 = radius * normals[p, 1]
+    r2 = radius * normals[p, 2]
+    return g0, g1, g2, r1 * g2 - r2 * g1, r2 * g0 - r0 * g2, r0 * g1 - r1 * g0
+
+
+@njit(cache=True, inline="always")
 def sphere_total(s, FL, dV, normals, radius, F, T):
     """Force and torque on sphere s: minus the sum of what its points spread."""
     n = normals.shape[0]
     f0 = f1 = f2 = t0 = t1 = t2 = 0.0
     for p in range(n):
-        L = s * n + p
-        g0 = FL[L, 0] * dV
-        g1 = FL[L, 1] * dV
-        g2 = FL[L, 2] * dV
-        r0 = radius * normals[p, 0]
-        r1 = radius * normals[p, 1]
-        r2 = radius * normals[p, 2]
+        g0, g1, g2, m0, m1, m2 = point_moment(s * n + p, p, FL, dV, normals, radius)
         f0 += g0
         f1 += g1
         f2 += g2
-        t0 += r1 * g2 - r2 * g1
-        t1 += r2 * g0 - r0 * g2
-        t2 += r0 * g1 - r1 * g0
+        t0 += m0
+        t1 += m1
+        t2 += m2
     F[s, 0] = -f0
     F[s, 1] = -f1
     F[s, 2] = -f2

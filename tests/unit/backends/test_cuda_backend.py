@@ -44,8 +44,9 @@ def test_the_offline_ptx_check_launches_every_cuda_kernel(tmp_path):
     launched = json.loads((tmp_path / "launches.json").read_text())
     assert sorted(launched) == defined_kernels() and len(launched) >= 16
     assert all(d[0] != "unknown" for sigs in launched.values() for sig in sigs for d in sig)
-    # float64 and float32 populations both reach the fluid kernel
-    assert {sig[0][1] for sig in launched["solver.backends.cuda.fluid:stream_collide"]} == {"float32", "float64"}
+    # float64 and float32 populations both reach the emitted fluid kernel, each from its module
+    sigs = launched["solver.backends.cuda.codegen:stream_collide"]
+    assert {sig[1][1] for sig in sigs} == {"float32", "float64"} and all(sig[0][0] == "module" for sig in sigs)
 
 
 def test_the_offline_ptx_check_says_what_it_needs_where_the_toolkit_is_missing(tmp_path):

@@ -47,7 +47,7 @@ def _run(blocks, section, z_periodic, steps=3, x=X, seed=0):
 def test_blocks_give_the_reference_kernels_forcing(section, z_periodic):
     ref, ib_ref = _run(False, section, z_periodic)
     new, ib_new = _run(True, section, z_periodic)
-    assert ib_new.on_blocks and not ib_ref.on_blocks
+    assert ib_new.backend_step and not ib_ref.backend_step
     for (F0, T0, r0, f0), (F1, T1, r1, f1) in zip(ref, new):
         assert np.abs(F1 - F0).max() <= 1e-13 * np.abs(F0).max()
         assert np.abs(T1 - T0).max() <= 1e-13 * np.abs(T0).max()
