@@ -55,6 +55,9 @@ total_k_star_mean:
   quick: null
   smoke: null
   reason: as k_star_mean
+  disagrees:
+    steady:
+      B_minus: "case B- at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0) is not developed: k* trend +1.5 +- 0.6, flux trend +0.76 +- 0.33 of their means (limit 0.5), n_eff 10; by 20/gamma0 blocks its flux is 0.031 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): n_p <k*> 0.137 +- 0.041 against the paper's 0.290 (-53%; tolerance 15% + 2 s.e. = 43%)"
   unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
 total_k_star_rms:
   paper: 0.35
@@ -62,6 +65,9 @@ total_k_star_rms:
   quick: null
   smoke: null
   reason: as k_star_mean
+  disagrees:
+    steady:
+      B_minus: "case B- at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0) is not developed: k* trend +1.5 +- 0.6, flux trend +0.76 +- 0.33 of their means (limit 0.5), n_eff 10; by 20/gamma0 blocks its flux is 0.031 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): RMS of n_p k* 0.113 against the paper's 0.148 (-24%; tolerance 15%)"
   unsupported: as k_star_mean (measured 8-22% of the paper's)
 solids_flow_rate:
   paper: 0.30
@@ -75,6 +81,7 @@ solids_flow_rate:
   disagrees:
     steady:
       B: "case B at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: flux trend -0.07 +- 0.22, n_eff 38): phi' 0.0203 +- 0.0012 against the paper's 0.0326 (-38%; tolerance 20% + 2 s.e. = 28%); over 100-200/gamma0 (the paper's minimum) 0.0218 +- 0.0011 (-33%)"
+      B_minus: "case B- at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0) is not developed: k* trend +1.5 +- 0.6, flux trend +0.76 +- 0.33 of their means (limit 0.5), n_eff 10; by 20/gamma0 blocks its flux is 0.031 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): phi' 0.0195 +- 0.0033 against the paper's 0.0395 (-51%; tolerance 20% + 2 s.e. = 36%)"
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 z_rms:
   paper: 0.20
