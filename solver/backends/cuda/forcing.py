@@ -133,7 +133,6 @@ class DeviceForcing:
         bd = boundary
         self.bd = bd
         N = n_spheres * len(bd.normals)
-        self.ns = n_spheres
         shape = (fluid.nz, fluid.ny, fluid.nx)
         dev = cuda.device_array
         self.normals = cuda.to_device(np.ascontiguousarray(bd.normals))
