@@ -178,6 +178,7 @@ rule steady:
     output:
         runs=f"{R}/{PROFILE}/steady/runs.csv",
         numbers=f"{R}/{PROFILE}/steady/numbers.csv",
+        case_numbers=f"{R}/{PROFILE}/steady/case_numbers.json",
     params:
         args=" ".join(f"{c}={PLAN.dataset(PROFILE, c)}" for c in NUMBER_CASES),
         keep=f"--keep {config['steady_keep']}" if config.get("steady_keep") else "",

@@ -11,10 +11,14 @@ From the case datasets of one profile (`python -m analysis steady DATASET... -o 
 - profiles.csv: per run, the window-averaged z-profiles (Figs. 2, 4, 8: phi, u_x and u_solids per
   gamma0 a, solids flux);
 - motion_<case>.npz: sphere centres and speeds over the window (frames evenly spaced), for the
-  results page's animation of the bed in motion (analysis/figures/motion.py).
+  results page's animation of the bed in motion (analysis/figures/motion.py);
+- case_numbers.json: every run's numbers (analysis/numbers.py::case_numbers, as the run gave
+  them), so that a number over several runs (the sweep's P(F* > 1) rows) is made again from the
+  kept runs and the new ones together when runs join the folder.
 """
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -82,15 +86,19 @@ def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None
                  motion_cases=("B",), keep: Path | None = None) -> list[Path]:
     """Every file of the module docstring for {case: dataset} into out; returns their paths.
     keep: a folder written by this function whose runs not among `datasets` stay in `out` as it
-    has them (kept_rows): runs too long to make again on one machine join the new ones."""
+    has them (kept_rows): runs too long to make again on one machine join the new ones; the
+    numbers it stored of those runs (stored_numbers) join the new runs' in the numbers table."""
     out = Path(out)
     per_case = {name: case_numbers(ds) for name, ds in datasets.items()}
+    if keep is not None:
+        per_case = {**stored_numbers(Path(keep), set(datasets)), **per_case}
     tables = {"numbers": numbers_table(per_case),
               "runs": [run_row(ds, per_case[n], machine) for n, ds in datasets.items()],
               "series": [r for n, ds in datasets.items() for r in series_rows(n, ds)],
               "profiles": [r for n, ds in datasets.items() for r in profile_rows(n, ds)]}
     kept = kept_rows(Path(keep), tables, set(datasets)) if keep is not None else {"cases": set()}
     written = [write_table(kept.get(name, rows), out / f"{name}.csv") for name, rows in tables.items()]
+    written.append(write_numbers(per_case, out / NUMBERS_FILE))
     for name in motion_cases:
         if name in datasets:
             frames = motion_frames(datasets[name])
@@ -101,11 +109,32 @@ def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None
     return [Path(p) for p in written]
 
 
+NUMBERS_FILE = "case_numbers.json"
+
+
+def write_numbers(per_case: dict, path: Path) -> Path:
+    """{case: numbers} as JSON (numpy scalars as Python's; NaN as JSON's NaN, which Python reads)."""
+    text = json.dumps(per_case, indent=1, sort_keys=True, default=lambda o: o.item())
+    return Path(atomic_write(path, lambda tmp: Path(tmp).write_text(text + "\n")))
+
+
+def stored_numbers(keep: Path, made: set[str]) -> dict:
+    """The numbers that the folder `keep` stored (case_numbers.json) of its runs not in `made`;
+    {} for a folder written before they were stored: its runs join a number over several runs
+    through their stored rows only (kept_rows)."""
+    path = Path(keep) / NUMBERS_FILE
+    if not path.exists():
+        return {}
+    return {c: v for c, v in json.loads(path.read_text()).items() if c not in made}
+
+
 def kept_rows(keep: Path, tables: dict[str, list[dict]], made: set[str]) -> dict:
     """The tables of `tables` with the runs of the folder `keep` that are not in `made` joined,
     their rows as `keep` has them (text, byte for byte): runs.csv, series.csv and profiles.csv
     rows by case, and every numbers.csv row whose runs (`needs`) are all kept ones; a number that
-    needs kept and new runs together is made from the new ones alone, as where a run is missing.
+    needs kept and new runs together is the one `tables` made (write_steady makes it from the new
+    runs and the kept runs whose numbers the folder stored; a kept run without them is missing
+    from it, as a run not made).
     Returns {table: rows, "cases": the kept cases}; the folder's columns must be today's."""
     import csv
 

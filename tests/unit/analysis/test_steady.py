@@ -60,3 +60,31 @@ def test_a_folder_in_other_columns_is_refused(tmp_path):
     (tmp_path / "runs.csv").write_text("\n".join(runs) + "\n")
     with pytest.raises(ValueError, match="runs.csv: its columns are not today's"):
         kept_rows(tmp_path, _new_run("B_plus"), made={"B_plus"})
+
+
+def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_path):
+    """The sweep's P(F_z* > 1) over theta >= 0.15 reads every run of the Re 0.12 sweep: with case C
+    kept (its numbers in case_numbers.json) and only B+ new, it is C's value, not empty; a run
+    made again replaces its stored numbers; a folder without the file gives none (its kept runs
+    join through their stored rows alone)."""
+    from analysis.steady import NUMBERS_FILE, stored_numbers, write_numbers
+
+    for p in STORED.glob("*.csv"):
+        shutil.copy(p, tmp_path / p.name)
+    assert stored_numbers(tmp_path, {"B_plus"}) == {}
+    c = {"theta_target": 0.42, "Re_target": 0.12, "developed": True, "P_Fz_gt_1": 0.0995, "P_Fx_gt_1": 0.393,
+         "k_star_mean": float("nan")}
+    write_numbers({"C": c}, tmp_path / NUMBERS_FILE)
+    kept = stored_numbers(tmp_path, {"B_plus"})
+    assert kept["C"]["P_Fz_gt_1"] == 0.0995 and kept["C"]["k_star_mean"] != kept["C"]["k_star_mean"]  # NaN back
+    assert stored_numbers(tmp_path, {"C"}) == {}
+    new = {"B_plus": {"solids_flow_rate": 0.03, "developed": True}}
+    tables = _new_run("B_plus")
+    tables["numbers"] = numbers_table({**kept, **new})
+    out = kept_rows(tmp_path, tables, made={"B_plus"})
+    rows = {r["quantity"]: r for r in out["numbers"] if r["case"].startswith("sweep Re 0.12")}
+    assert rows["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] == 0.0995
+    assert rows["P_Fx_gt_1_min_theta_ge_0p1"]["ours"] == 0.393
+    # without C's numbers the row would be empty: the join must not depend on which datasets are given
+    alone = {r["quantity"]: r for r in numbers_table(new) if r["case"].startswith("sweep Re 0.12")}
+    assert alone["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] is None
