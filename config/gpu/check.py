@@ -8,7 +8,9 @@ lacks, config/gpu/wheels.txt, fetched here beforehand with config/gpu/wheels.sh 
 along), SITE (where they are installed, default /tmp/site, put on PYTHONPATH for every later
 step), SKIP (step names to leave out, e.g. "install tests"), STEPS (the profile's steps, default
 300), PROFILE_SCENE (a scene for the profile instead of case B at the paper's settings) and
-PROFILE_ARGS (more arguments of `python -m solver.devicecheck profile`: --warmup N, --set K=V).
+PROFILE_ARGS (more arguments of `python -m solver.devicecheck profile`: --warmup N, --set K=V)
+and CAPS (steps' caps replaced, e.g. "profile=600": numba-cuda's simulator runs a thread as a
+Python thread, a hundred times slower than the device the caps are sized for).
 
 Steps (name, cap in seconds, what it writes):
   info     20   info.log: nvidia-smi, python, cores, memory
@@ -42,8 +44,12 @@ MIN_LEFT = 25  # a step is not started with fewer seconds than this left of the 
 
 
 class Check:
-    def __init__(self, out: Path, budget: float, skip=(), clock=time.monotonic):
+    def __init__(self, out: Path, budget: float, skip=(), clock=time.monotonic, caps: dict | None = None):
         self.out, self.budget, self.skip, self.clock = Path(out), float(budget), set(skip), clock
+        self.caps = dict(caps or {})
+        unknown = set(self.caps) - {n for n, _ in STEPS} - {"install_cu130", "smoke_cu130"}
+        if unknown:
+            raise SystemExit(f"CAPS: unknown step(s) {sorted(unknown)}; the steps are {[n for n, _ in STEPS]}")
         self.t0 = clock()
         self.summary = {"started": time.strftime("%Y-%m-%d %H:%M:%S %Z"), "budget_s": self.budget,
                         "root": str(ROOT), "host": platform.node(), "python": sys.version.split()[0],
@@ -63,6 +69,7 @@ class Check:
     def step(self, name: str, cap: float, cmd: list[str], env=None, stdout_to: str | None = None) -> int | None:
         """Run cmd under min(cap, what is left less 5 s); its output to OUT/name.log (stdout to
         OUT/stdout_to when given). Returns its exit code, None when skipped."""
+        cap = self.caps.get(name, cap)
         entry = {"name": name, "cap_s": cap}
         left = self.left() - 5
         if name in self.skip:
@@ -136,9 +143,24 @@ def install_cmd(wheels: Path, site: Path) -> list[str]:
     return ["bash", "-c", script]
 
 
+def parse_caps(text: str) -> dict:
+    """"name=seconds name=seconds" -> {name: seconds}; a malformed entry is refused by name."""
+    caps = {}
+    for item in text.split():
+        name, _, value = item.partition("=")
+        try:
+            caps[name] = float(value)
+        except ValueError:
+            raise SystemExit(f"CAPS: {item!r} is not name=seconds (e.g. profile=600)") from None
+        if not caps[name] > 0:
+            raise SystemExit(f"CAPS: {name}'s cap must be > 0 seconds, got {value}")
+    return caps
+
+
 def main() -> int:
     out = Path(os.environ.get("OUT") or ROOT / "device_out")
-    c = Check(out, float(os.environ.get("BUDGET", "540")), os.environ.get("SKIP", "").split())
+    c = Check(out, float(os.environ.get("BUDGET", "540")), os.environ.get("SKIP", "").split(),
+              caps=parse_caps(os.environ.get("CAPS", "")))
     wheels = Path(os.environ.get("WHEELS") or ROOT / ".whl")
     site = Path(os.environ.get("SITE") or "/tmp/site")
     env = {"PYTHONPATH": os.pathsep.join([str(site), str(ROOT), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep),

@@ -15,9 +15,11 @@ spec = importlib.util.spec_from_file_location("gpu_check", ROOT / "config" / "gp
 check = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(check)
 
-TINY = ["domain.nx=12", "domain.ny=12", "domain.nz=16", "particles.radius=3.0", "walls.top.velocity=[0.01, 0.0]",
+# the simulator runs each CUDA thread as a Python thread (one a node for the fluid): the grid is as
+# small as two spheres of radius 3 allow, and the profile's cap is raised (CAPS) from the GPU's
+TINY = ["domain.nx=10", "domain.ny=10", "domain.nz=16", "particles.radius=3.0", "walls.top.velocity=[0.01, 0.0]",
         "particles.ibm.iterations=1", "particles.ibm.scaling=row_sum",
-        "particles.spheres=[{kind: fixed, position: [6, 6, 4]}, {kind: free, position: [6, 6, 10]}]"]
+        "particles.spheres=[{kind: fixed, position: [5, 5, 4]}, {kind: free, position: [5, 5, 10]}]"]
 
 
 def test_summary_first_then_steps_within_the_budget(tmp_path):
@@ -39,13 +41,31 @@ def test_summary_first_then_steps_within_the_budget(tmp_path):
     assert c2.summary["steps"][-1]["status"] == "timeout after 1 s"
 
 
+def test_caps_replace_a_steps_cap_and_refuse_what_they_do_not_name(tmp_path):
+    """CAPS="profile=600" raises the profile's cap (and only it); an unknown step, a value that is
+    no number or not positive is refused with the entry named."""
+    assert check.parse_caps("profile=600 tests=200.5") == {"profile": 600.0, "tests": 200.5}
+    c = check.Check(tmp_path, budget=1000, caps={"profile": 600})
+    c.step("profile", 150, ["true"])
+    c.step("tests", 150, ["true"])
+    assert [s["timeout_s"] for s in c.summary["steps"]] == [600, 150]
+    for bad, word in (("profil=600", "unknown step"), ("profile=fast", "not name=seconds"), ("profile=0", "> 0")):
+        try:
+            check.Check(tmp_path / "x", budget=10, caps=check.parse_caps(bad))
+        except SystemExit as exc:
+            assert word in str(exc) and bad.split("=")[0] in str(exc), exc
+        else:
+            raise AssertionError(f"CAPS={bad!r} was taken")
+
+
 def test_the_whole_check_runs_under_the_simulator(tmp_path):
     out = tmp_path / "out"
-    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1", OUT=str(out), BUDGET="400", SKIP="install tests bench",
+    env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1", OUT=str(out), BUDGET="700", SKIP="install tests bench",
+               CAPS="profile=600",
                PROFILE_SCENE="sphere_shear", STEPS="2",
                PROFILE_ARGS=shlex.join(["--warmup", "1"] + [f"--set={s}" for s in TINY]))
     r = subprocess.run([sys.executable, "config/gpu/check.py"], cwd=ROOT, env=env, capture_output=True, text=True,
-                       timeout=600)
+                       timeout=800)
     assert r.returncode == 0, r.stderr[-2000:]
     summary = json.loads((out / "summary.json").read_text())
     status = {s["name"]: s["status"] for s in summary["steps"]}
