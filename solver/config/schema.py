@@ -25,12 +25,18 @@ def _load(path: str) -> dict:
     return read_yaml_file(path)
 
 
-def load_schema(path: Path | str = SCENE_SCHEMA) -> dict:
-    """A schema by path or by file name in config/schema/ (a fresh copy: callers may change it)."""
+def _shared_schema(path: Path | str) -> dict:
+    """A schema by path or by file name in config/schema/, the one cached copy: read it, never
+    change it (the validation's own look-ups through $ref, which run for every key of a scene)."""
     p = Path(path)
     if not p.is_absolute() and not p.exists():
         p = SCHEMA_DIR / p
-    return copy.deepcopy(_load(str(p.resolve())))
+    return _load(str(p.resolve()))
+
+
+def load_schema(path: Path | str = SCENE_SCHEMA) -> dict:
+    """A schema by path or by file name in config/schema/ (a fresh copy: callers may change it)."""
+    return copy.deepcopy(_shared_schema(path))
 
 
 @functools.lru_cache(maxsize=None)
@@ -111,7 +117,7 @@ def _resolved(sub: dict, root: dict) -> tuple[dict, dict]:
     while isinstance(sub, dict) and "$ref" in sub:
         where, _, pointer = sub["$ref"].partition("#")
         if where:
-            root = load_schema(where)
+            root = _shared_schema(where)
         node = root
         for part in filter(None, pointer.split("/")):
             node = node[part]

@@ -6,7 +6,13 @@ import re
 import yaml
 
 
-class _Loader(yaml.SafeLoader):
+# libyaml's parser where PyYAML was built with it (the wheels are): the same documents, the same
+# resolver and constructor (they are Python either way), about ten times faster to parse, which
+# is most of the time a scene takes to build from the config files
+_Base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _Loader(_Base):
     """YAML loader that reads 1e-5 as a number (YAML 1.2), where PyYAML's 1.1 rules need 1.0e-5,
     and refuses a key given twice in one mapping (PyYAML keeps the last silently)."""
 
