@@ -7,12 +7,17 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from solver.cases import load_cases
 from tests.conftest import ROOT
 
 BIN = Path(sys.executable).parent
 
 
+# the whole book, its notebooks executed: about 6 minutes on 2 cores (python -m pytest -m slow);
+# the default run builds the results page alone (below)
+@pytest.mark.slow
 def test_book_builds_offline(tmp_path):
     r = subprocess.run([str(BIN / "jupyter-book"), "build", str(ROOT / "book"), "-W", "-n", "--keep-going",
                         "--path-output", str(tmp_path)], capture_output=True, text=True, timeout=1500)
@@ -35,6 +40,18 @@ def test_book_builds_offline(tmp_path):
     catalogue = coupled[coupled.index("Every case of the paper"):]
     catalogue = catalogue[:catalogue.index("</table>")]
     assert catalogue.count("<tr") == 1 + len(load_cases())
+
+
+def test_the_results_page_builds_offline_with_the_stored_numbers(tmp_path):
+    """book/results.md alone (about 30 s): warnings are errors, nothing remote; its tables of our
+    numbers beside the paper's and its figures from book/measured are on the page."""
+    r = subprocess.run([str(BIN / "jupyter-book"), "build", str(ROOT / "book" / "results.md"), "-W", "-n",
+                        "--path-output", str(tmp_path)], capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    page = (tmp_path / "_build" / "_page" / "results" / "html" / "results.html").read_text()
+    assert not re.search(r"<(?:script|link|img|iframe)[^>]*(?:src|href)=\"(?:https?:)?//", page, re.I)
+    assert "The stationary rung" in page and "Our numbers beside the paper" in page
+    assert len(re.findall(r"<table", page)) >= 3 and len(re.findall(r"<img", page)) >= 4
 
 
 def _snakemake(*args, timeout=300):

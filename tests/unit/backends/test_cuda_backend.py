@@ -12,10 +12,20 @@ from solver.backends.probe import problem
 from tests.conftest import ROOT
 
 
-def test_cuda_kernels_match_the_cpu_in_the_simulator():
+# The simulator runs a CUDA thread as a Python thread (tests/cuda_sim: 8 minutes on 2 cores in
+# all). The default run takes the kernels' own equivalences (the fluid step in every forcing mode,
+# float32, the stability guard, the device's forcing step with row-sum scaling, the wrap, the
+# bench's paths: about 3 minutes); the runs of several coupled steps (a bed's trajectories, a
+# restart, two plain forcing passes: about 5) are slow ones.
+COUPLED = "coupled_bed or restarted or plain"
+
+
+@pytest.mark.parametrize("selection", [pytest.param(f"not ({COUPLED})", id="kernels"),
+                                       pytest.param(COUPLED, id="coupled", marks=pytest.mark.slow)])
+def test_cuda_kernels_match_the_cpu_in_the_simulator(selection):
     env = dict(os.environ, NUMBA_ENABLE_CUDASIM="1")
-    r = subprocess.run([sys.executable, "-m", "pytest", "tests/cuda_sim", "-q", "-p", "no:cacheprovider"],
-                       cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
+    r = subprocess.run([sys.executable, "-m", "pytest", "tests/cuda_sim", "-q", "-p", "no:cacheprovider",
+                        "-k", selection], cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
     assert " passed" in r.stdout and "skipped" not in r.stdout and "failed" not in r.stdout
 
@@ -31,6 +41,7 @@ def test_cuda_is_refused_before_any_step_without_a_gpu(tmp_path):
     assert not (tmp_path / "c.nc").exists()
 
 
+@pytest.mark.slow  # its scene under the simulator: about 2 minutes on 2 cores
 def test_the_offline_ptx_check_launches_every_cuda_kernel(tmp_path):
     """solver/ptxcheck.py compiles for the device what its scene launches under the simulator, so
     that scene must launch every kernel the backend defines, with arguments of known numba types,
