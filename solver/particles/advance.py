@@ -17,9 +17,10 @@ Remedies for what dense beds do to event-driven codes:
   needs more than `max_collisions` stops with CollisionBudgetError rather than looping forever.
 
 Neighbour search (solver/particles/neighbours.py): candidate pairs closer than 2a + skin, the skin
-larger than any relative displacement within the step; a sphere whose speed grows so much in a
-collision that it could leave its skin triggers a rebuild. Events (solver/particles/events.py)
-sit in a binary heap and each sphere keeps its own clock, so a collision costs
+larger than any relative displacement within the step (the lubrication's longer list, where there
+is one, cut to those pairs: neighbours.within); a sphere whose speed grows so much in a collision
+that it could leave its skin triggers a rebuild. Events (solver/particles/events.py) sit in a
+binary heap and each sphere keeps its own clock, so a collision costs
 O(neighbours + log n). The collision law is solver/particles/collision_law.py.
 """
 from __future__ import annotations
@@ -27,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from .events import event_loop
-from .neighbours import build_neighbours
+from .neighbours import build_neighbours, within
 
 
 class CollisionBudgetError(RuntimeError):
@@ -40,9 +41,9 @@ def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic, max_collisions,
 
     box = (Lx, Ly, H): periodic in x and y; a bottom wall at z = 0 and a top wall at z = H when
     walls = (bottom, top) says so. neighbours = (start, partners, cutoff): a candidate list of
-    the present positions built by build_neighbours with that cutoff (the lubrication's), used
-    instead of building one when its margin beyond 2a covers the skin. Returns the number of
-    collisions processed.
+    the present positions built by build_neighbours with that cutoff (the lubrication's), cut to
+    the pairs within 2a + skin and used instead of building one when its margin beyond 2a covers
+    the skin. Returns the number of collisions processed.
     """
     Lx, Ly, H = (float(b) for b in box)
     zlo = 0.0 if walls[0] else -np.inf
@@ -59,8 +60,9 @@ def advance(x, v, w, fixed, a, dt, box, e, mu, v_elastic, max_collisions,
         # skin / (2 dt); the skin adapts to the fastest sphere
         skin = max(0.1 * a, 4.0 * vmax * dt)
         if neighbours is not None and neighbours[2] - 2 * a >= skin:
-            start, partners, cut = neighbours
-            skin = cut - 2 * a
+            # the lubrication's list, cut to the pairs within 2a + skin: the same events with
+            # fewer pair tests (neighbours.within)
+            start, partners = within(x, neighbours[0], neighbours[1], 2 * a + skin, Lx, Ly)
         else:
             start, partners = build_neighbours(x, fixed, 2 * a + skin, Lx, Ly)
         neighbours = None  # a rebuild after a speed-up starts from the new positions

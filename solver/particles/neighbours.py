@@ -124,6 +124,32 @@ def build_neighbours(x, fixed, cutoff, Lx, Ly):
     return start, partners
 
 
+@njit(cache=True)
+def within(x, start, partners, cutoff, Lx, Ly):
+    """The pairs of a candidate list (start, partners: build_neighbours') whose centres are closer
+    than `cutoff` at the present positions, in the list's order: the collisions' list cut from the
+    lubrication's longer one. A pair beyond 2a + skin cannot meet within the step, so dropping it
+    changes no predicted event; it only saves the pair tests (a third of them in a bed at the
+    lubrication cutoff 2.2a, a half at 2.4a)."""
+    n = start.shape[0] - 1
+    c2 = cutoff * cutoff
+    keep = np.empty(partners.shape[0], dtype=np.int64)
+    out = np.empty(n + 1, dtype=np.int64)
+    m = 0
+    for i in range(n):
+        out[i] = m
+        for k in range(start[i], start[i + 1]):
+            j = partners[k]
+            rx = min_image(x[j, 0] - x[i, 0], Lx)
+            ry = min_image(x[j, 1] - x[i, 1], Ly)
+            rz = x[j, 2] - x[i, 2]
+            if rx * rx + ry * ry + rz * rz < c2:
+                keep[m] = j
+                m += 1
+    out[n] = m
+    return out, keep[:m].copy()
+
+
 def min_gap(x, fixed, a, box, walls=(True, False)):
     """Smallest surface gap between any two spheres (and with the walls), for overlap checks."""
     Lx, Ly, H = box

@@ -209,3 +209,42 @@ def test_fixed_spheres_do_not_move_and_momentum_is_conserved_without_walls():
     for _ in range(200):
         advance(x2, v2, np.zeros_like(v2), fixed2, A, 0.05, box, 1.0, 0.1, 0.0, 10**6, walls=(True, True))
     assert np.array_equal(x2[fixed2], x_fixed) and np.all(v2[fixed2] == 0)
+
+
+def test_a_longer_candidate_list_changes_no_collision():
+    """The collisions may take the lubrication's list (cutoff 2a + delta, longer than the 2a + skin
+    they need) and cut it to the pairs within reach (neighbours.within): a pair beyond 2a + skin
+    cannot touch within the step, so the events, and with them every bit of the state, must be
+    those of a list built at 2a + skin. A dense gas with a bottom wall and fixed spheres, so that
+    pairs, fixed obstacles and walls all collide; the list margin 0.6a is the paper's delta = 0.2a
+    and more."""
+    from solver.particles.neighbours import build_neighbours, within
+    rng = np.random.default_rng(7)
+    box = (12.0, 12.0, 10.0)
+    x, fixed = random_gas(rng, 80, box, fixed_frac=0.15)
+    v = 0.5 * rng.normal(size=x.shape) * ~fixed[:, None]
+    w = np.zeros_like(v)
+    states = [(x.copy(), v.copy(), w.copy()) for _ in range(2)]
+    totals = [0, 0]
+    for _ in range(100):
+        for k, (xk, vk, wk) in enumerate(states):
+            vk[~fixed, 2] -= 0.1  # gravity, so that spheres rest on each other and the wall
+            nb = None
+            if k == 1:
+                cut = 2 * A + 0.6 * A
+                start, partners = build_neighbours(xk, fixed, cut, box[0], box[1])
+                nb = (start, partners, cut)
+            totals[k] += advance(xk, vk, wk, fixed, A, 0.05, box, 0.8, 0.1, 0.0, 10**6, walls=(True, True),
+                                 neighbours=nb)
+    assert totals[0] > 500 and totals[0] == totals[1]
+    for a, b in zip(*states):
+        assert np.array_equal(a, b)
+    # the cut list holds exactly the pairs closer than the cutoff (against all pairs by brute force)
+    xs = states[0][0]
+    start, partners = build_neighbours(xs, fixed, 2.6 * A, box[0], box[1])
+    s2, p2 = within(xs, start, partners, 2.1 * A, box[0], box[1])
+    for i in range(len(xs)):
+        d = xs - xs[i]
+        d[:, :2] -= np.array(box[:2]) * np.round(d[:, :2] / box[:2])
+        near = {j for j in np.flatnonzero((d * d).sum(1) < (2.1 * A) ** 2) if j != i and not (fixed[i] and fixed[j])}
+        assert set(p2[s2[i]:s2[i + 1]]) == near
