@@ -165,6 +165,13 @@ def format_table(res: dict) -> str:
                      f"{r['particles_step_s'] * 1e3:.1f}; IBM/fluid {r['ibm_over_fluid']:.2f}, coupled/fluid "
                      f"{r['coupled_over_fluid']:.2f}")
         lines.append("  IBM kernels (ms/step): " + ", ".join(f"{k} {v * 1e3:.2f}" for k, v in r["ibm_kernels_s"].items()))
+        if r.get("ibm_ns_per_term"):
+            wk = r["ibm_work"]
+            lines.append(f"  work: {wk['support_terms']} support terms, u* on {wk['ustar_nodes']} of {wk['fluid_nodes']} "
+                         "nodes; ns per term: " + ", ".join(f"{k} {v:.2f}" for k, v in r["ibm_ns_per_term"].items()))
+            sp = r["ibm_prepare_split"]
+            lines.append(f"  ibm_prepare: u* {sp['ustar']:.0%}, the volumes' spreading {sp['volumes']:.0%}, "
+                         f"clearing {sp['clear']:.0%}")
         if r.get("ibm_reference_step_s"):
             lines.append(f"  point-by-point reference forcing on the same state: {r['ibm_reference_step_s'] * 1e3:.1f} ms "
                          f"(IBM/fluid {r['ibm_reference_over_fluid']:.2f})")
@@ -183,6 +190,25 @@ def rungs_markdown(res: dict) -> str:
                     f"{r['ibm_step_s'] * 1e3:.1f} ms | {'' if ref is None else f'{ref * 1e3:.1f} ms'} | "
                     f"{r['particles_step_s'] * 1e3:.1f} ms | {r['ibm_over_fluid']:.2f} | {r['coupled_over_fluid']:.2f} | "
                     f"{kern} |")
+    return "\n".join(rows)
+
+
+def work_markdown(res: dict) -> str:
+    """The block forcing's kernels of each rung against the work they must do (forcing_work), as a
+    Markdown table: time, terms and nanoseconds per term, and the share of u* in ibm_prepare."""
+    rows = ["| rung | kernel | ms per step | terms (what a term is) | ns per term |", "|---|---|---|---|---|"]
+    what = {"ibm_points": "points", "ibm_correct": "support terms x 4 components",
+            "ibm_spread": "support terms x 3 components", "ibm_prepare": "support terms + 19 x u* nodes"}
+    for name, r in res.get("rungs", {}).items():
+        if not r.get("ibm_ns_per_term"):
+            continue
+        for k, ns in r["ibm_ns_per_term"].items():
+            extra = ""
+            if k == "ibm_prepare":
+                sp = r["ibm_prepare_split"]
+                extra = f"; u* {sp['ustar']:.0%} of it ({r['ibm_work']['ustar_nodes']} nodes), volumes {sp['volumes']:.0%}"
+            rows.append(f"| {name} | {k.removeprefix('ibm_')} | {r['ibm_kernels_s'][k] * 1e3:.2f} | "
+                        f"{r['ibm_work']['terms'][k]} ({what[k]}{extra}) | {ns:.2f} |")
     return "\n".join(rows)
 
 
@@ -290,6 +316,9 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
     out["ibm_over_fluid"] = out["ibm_step_s"] / out["fluid_step_s"]
     out["coupled_over_fluid"] = out["coupled_step_s"] / out["fluid_step_s"]
     if ib.backend_step:
+        out["ibm_work"] = forcing_work(st)
+        out["ibm_ns_per_term"] = ns_per_term(out["ibm_kernels_s"], out["ibm_work"])
+        out["ibm_prepare_split"] = prepare_split(st)
         # the same run on with the point-by-point forcing in the stepper's place, after one
         # step that compiles it
         forcing_op = next(o for o in st.operators if o.name == "immersed boundary")
@@ -300,3 +329,69 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
         out["ibm_reference_step_s"] = ref["immersed boundary"] / steps
         out["ibm_reference_over_fluid"] = ref["immersed boundary"] / ref["fluid"]
     return out
+
+
+def forcing_work(st) -> dict:
+    """What one forcing pass of the stepper's block forcing must do, counted on its last step: the
+    surface points, the terms of their supports (m^3 nodes a point: the interpolation reads 3
+    components and the row sums' 1 at each, the spreading adds 3, the volumes' spreading 1) and the
+    nodes whose u* is computed (the rows the boxes cover), with the 19 populations each reads.
+    The floor of each kernel is set by these counts, not by the grid (the fluid's work)."""
+    bf, ib = st.ibm.step, st.ibm
+    points = len(st.spheres.x) * len(ib.normals)
+    terms = points * ib.m**3
+    rows = bf.rows_covered[0]  # after a step, the rows that step covered
+    covered = int(np.maximum(rows[1] - rows[0], 0).sum())
+    return {"points": points, "support_terms": terms, "ustar_nodes": covered,
+            "fluid_nodes": st.fluid.nx * st.fluid.ny * st.fluid.nz,
+            "terms": {"ibm_points": points, "ibm_correct": 4 * terms, "ibm_spread": 3 * terms,
+                      "ibm_prepare": terms + 19 * covered}}
+
+
+def ns_per_term(kernels_s: dict, work: dict) -> dict:
+    """Nanoseconds of each block kernel per term of its work (forcing_work: a point, a support
+    term of one component, a population read for u*), with every thread working: the rate to set
+    beside a scattered scalar update's few cycles."""
+    return {k: kernels_s[k] * 1e9 / n for k, n in work["terms"].items() if k in kernels_s and n}
+
+
+def prepare_split(st, repeats: int = 15) -> dict:
+    """`ibm_prepare` taken apart, on a copy of the state of the stepper's next step: the fraction of
+    its time that u* takes (the kernel less the one with no rows to compute u* on), the point
+    volumes' spreading (less the one with no volume field) and the clearing of the previous step's
+    rows (the rest). Medians of `repeats` alternating calls; the copies are warm in the caches, which
+    a run's are not (the fluid step has just streamed every population through them), so only the
+    fractions carry over to the in-run time."""
+    bf = st.ibm.step
+    grabbed = {}
+    kept = bf.ibm_prepare
+
+    def grab(*args):
+        grabbed["args"] = [a.copy() if isinstance(a, np.ndarray) else a for a in args]
+        return kept(*args)
+
+    bf.ibm_prepare = grab
+    try:
+        st(1)
+    finally:
+        bf.ibm_prepare = kept
+    h, prev, cur, field, aux, dV, *boxes, uwall, g, ustar = grabbed["args"]
+    none = cur.copy()
+    none[0], none[1] = field.shape[3], 0  # no row covered
+    no_aux = aux[:0]
+    variants = {"full": (cur, aux), "no_ustar": (none, aux), "no_volumes": (cur, no_aux)}
+
+    def timed(c, a):
+        p = prev.copy()  # the kernel marks the previous rows cleared
+        t = time.perf_counter()
+        kept(h, p, c, field, a, dV, *boxes, uwall, g, ustar)
+        return time.perf_counter() - t
+
+    times = {k: [] for k in variants}
+    for _ in range(repeats + 1):
+        for k, (c, a) in variants.items():
+            times[k].append(timed(c, a))
+    med = {k: float(np.median(v[1:])) for k, v in times.items()}
+    ustar_f = max(0.0, med["full"] - med["no_ustar"]) / med["full"]
+    vol_f = max(0.0, med["full"] - med["no_volumes"]) / med["full"]
+    return {"ustar": ustar_f, "volumes": vol_f, "clear": max(0.0, 1.0 - ustar_f - vol_f), "warm_full_s": med["full"]}

@@ -3,7 +3,7 @@ the immersed boundary's speed asks for, and parts that add up. Its numbers are t
 their bookkeeping is checked here."""
 import pytest
 
-from solver.bench import rung_step, rungs_markdown
+from solver.bench import rung_step, rungs_markdown, work_markdown
 from solver.contract.files import write_netcdf
 from solver.particles.bed import generate, load_bed_config
 
@@ -28,3 +28,13 @@ def test_a_rung_is_taken_apart_operator_by_operator_and_kernel_by_kernel(bed):
     assert r["spheres"] == 286 and r["points"] == 286 * 155 and r["grid"] == [60, 30, 60]
     table = rungs_markdown({"rungs": {"smoke": r}})
     assert table.count("\n") == 2 and "| smoke (a = 3" in table
+    # the work the forcing's kernels must do: the 3-point kernel's 27 support nodes a point, u* on
+    # the rows the boxes cover (part of the grid, more than the 27 nodes of every point reach)
+    wk = r["ibm_work"]
+    assert wk["points"] == r["points"] and wk["support_terms"] == 27 * r["points"]
+    assert wk["terms"]["ibm_spread"] == 3 * wk["support_terms"]
+    assert 0 < wk["ustar_nodes"] < wk["fluid_nodes"] == 60 * 30 * 60
+    assert set(r["ibm_ns_per_term"]) == set(wk["terms"])
+    sp = r["ibm_prepare_split"]
+    assert all(0 <= sp[k] <= 1 for k in ("ustar", "volumes", "clear"))
+    assert work_markdown({"rungs": {"smoke": r}}).count("| smoke |") == 4
