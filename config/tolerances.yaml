@@ -58,6 +58,7 @@ total_k_star_mean:
   disagrees:
     steady:
       B_minus: "case B- at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0) is not developed: k* trend +1.5 +- 0.6, flux trend +0.76 +- 0.33 of their means (limit 0.5), n_eff 10; by 20/gamma0 blocks its flux is 0.031 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): n_p <k*> 0.137 +- 0.041 against the paper's 0.290 (-53%; tolerance 15% + 2 s.e. = 43%)"
+      B_plus: "case B+ at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend +0.02 +- 0.33, n_eff 45 and 21): n_p <k*> 0.085 +- 0.011 against the paper's 0.168 (-50%; tolerance 15% + 2 s.e. = 29%); B at the same rung 24% low, B- 53% low"
   unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
 total_k_star_rms:
   paper: 0.35
@@ -68,6 +69,7 @@ total_k_star_rms:
   disagrees:
     steady:
       B_minus: "case B- at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0) is not developed: k* trend +1.5 +- 0.6, flux trend +0.76 +- 0.33 of their means (limit 0.5), n_eff 10; by 20/gamma0 blocks its flux is 0.031 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): RMS of n_p k* 0.113 against the paper's 0.148 (-24%; tolerance 15%)"
+      B_plus: "case B+ at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend +0.02 +- 0.33, n_eff 45 and 21): RMS of n_p k* 0.072 against the paper's 0.158 (-54%; tolerance 15%)"
   unsupported: as k_star_mean (measured 8-22% of the paper's)
 solids_flow_rate:
   paper: 0.30
@@ -82,6 +84,7 @@ solids_flow_rate:
     steady:
       B: "case B at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: flux trend -0.07 +- 0.22, n_eff 38): phi' 0.0203 +- 0.0012 against the paper's 0.0326 (-38%; tolerance 20% + 2 s.e. = 28%); over 100-200/gamma0 (the paper's minimum) 0.0218 +- 0.0011 (-33%)"
       B_minus: "case B- at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0) is not developed: k* trend +1.5 +- 0.6, flux trend +0.76 +- 0.33 of their means (limit 0.5), n_eff 10; by 20/gamma0 blocks its flux is 0.031 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): phi' 0.0195 +- 0.0033 against the paper's 0.0395 (-51%; tolerance 20% + 2 s.e. = 36%)"
+      B_plus: "case B+ at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend +0.02 +- 0.33, n_eff 45 and 21): phi' 0.0148 +- 0.0018 against the paper's 0.0348 (-57%; tolerance 20% + 2 s.e. = 30%); by 20/gamma0 blocks 0.024 at 0-20 (ours) and 0.0095-0.0195 over the window; B 38% low, B- 51% low at the same rung"
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 z_rms:
   paper: 0.20
@@ -97,6 +100,9 @@ mean_ux_over_Us:
   quick: null
   smoke: null
   reason: the mean of a wide PDF over few moving spheres; the paper itself quotes 0.31 against the experiment's 0.32
+  disagrees:
+    steady:
+      S_Re0p12_rr4_th0p15: "the Shields run theta 0.15 at steady (a = 3, Re 0.119, theta 0.148, to the paper's minimum 198/gamma0, window 99-198/gamma0) is not developed: the bed comes to rest inside the window (k* trend -3.9 +- 1.2, flux trend -2.8 +- 0.6 of their means, limit 0.5; flux by 20/gamma0 blocks 0.019 at 0-20, 0.008 at 100-120, 0.0016 at 140-160, 0.0000 at 160-180, bed height 9.20a -> 9.14a), so few spheres are left above the cut-off: mean u_x/U_s of the spheres above the cut-off 0.092 against the paper's 0.31 (-70%; tolerance 30%)"
   unsupported: >
     at quick the spheres above the cut-off are mostly creeping ones of a bed still setting
     (measured 0.051 U_s against the paper's 0.31, k_star_drift 1.1)
@@ -106,6 +112,9 @@ halving_cutoff_lowers_mean_by:
   quick: null
   smoke: null
   reason: a difference of two means of the same PDF
+  disagrees:
+    steady:
+      S_Re0p12_rr4_th0p15: "the Shields run theta 0.15 at steady (a = 3, Re 0.119, theta 0.148, to the paper's minimum 198/gamma0, window 99-198/gamma0) is not developed: the bed comes to rest inside the window (k* trend -3.9 +- 1.2, flux trend -2.8 +- 0.6 of their means, limit 0.5; flux by 20/gamma0 blocks 0.019 at 0-20, 0.008 at 100-120, 0.0016 at 140-160, 0.0000 at 160-180, bed height 9.20a -> 9.14a), so few spheres are left above the cut-off: halving the cut-off lowers the mean by 39% against the paper's 20% (+96%; tolerance 50%)"
   unsupported: as mean_ux_over_Us (halving the cut-off lowers the quick mean by 42%, the paper's 20%)
 flux_ratio_theta_0p8_Re_0p37_over_Re_0p04:
   paper: 0.5

@@ -27,11 +27,24 @@ def _new_run(case):
     return tables
 
 
+def _folder_without(case, into):
+    """The stored folder as it was before `case` joined it: its rows of runs, series and profiles
+    dropped (its numbers rows stay; a row that needs it is not a kept one)."""
+    for n in ("runs", "series", "profiles", "numbers"):
+        rows = _read(STORED / f"{n}.csv")
+        with open(into / f"{n}.csv", "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+            w.writeheader()
+            w.writerows(r for r in rows if n == "numbers" or r["case"] != case)
+    return into
+
+
 def test_a_new_run_joins_the_stored_ones_which_stay_byte_for_byte(tmp_path):
-    stored = {n: _read(STORED / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
+    folder = _folder_without("B_plus", tmp_path)
+    stored = {n: _read(folder / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
     have = {r["case"] for r in stored["runs"]}
-    assert "B" in have and "B_plus" not in have  # what the folder holds today; the test adds B+
-    out = kept_rows(STORED, _new_run("B_plus"), made={"B_plus"})
+    assert "B" in have and "B_plus" not in have  # the folder before B+ joined; the test adds B+
+    out = kept_rows(folder, _new_run("B_plus"), made={"B_plus"})
     assert out["cases"] == have
     for name in ("runs", "series", "profiles"):
         assert out[name][:len(stored[name])] == stored[name]  # the kept rows, as text
