@@ -18,12 +18,12 @@ startup_minutes: 2       # numba compilation (first run on a node), bed and scen
 ms_per_step:
   cpu:
     smoke: 13            # a = 3: 242-330 spheres on 60 x 30 x 60 (quick has the same grid)
-    quick: 13
+    quick: 13            # book/measured/bench.json of 2026-12-20 (2-core EPYC): case B's coupled step 12.5 ms
     quick_a4: 27         # case B's run (8906 steps in 306 s, 34 ms), 2026-12-16, x0.92, x0.86
     long: 13             # quick's numerics
-    steady: 13           # quick's numerics
+    steady: 21           # measured in production (2026-12-19/20, 2-core EPYC, 2 threads alone): A 20.1, B2 22.2, B+ 20 ms per step (the wider lubrication cutoff and the sampling cost more than the bench's quick step)
     steady_a4: 27        # quick_a4's numerics
-    paper: 52            # a = 6: 286 spheres on 120 x 60 x 120 (66 ms before the blocks, 60 before the slabs; B+: 330, B-: 242 spheres)
+    paper: 68            # a = 6: 286 spheres on 120 x 60 x 120; book/measured/bench.json of 2026-12-20 (2-core EPYC): case B's coupled step 67.8 ms (52 scaled from older machines before; B+: 330, B-: 242 spheres)
   cuda:                  # unmeasured (no GPU at hand yet); the issue's target for case B at the paper's settings
     smoke: 1.0
     quick: 1.0
