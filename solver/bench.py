@@ -197,8 +197,8 @@ def work_markdown(res: dict) -> str:
     """The block forcing's kernels of each rung against the work they must do (forcing_work), as a
     Markdown table: time, terms and nanoseconds per term, and the share of u* in ibm_prepare."""
     rows = ["| rung | kernel | ms per step | terms (what a term is) | ns per term |", "|---|---|---|---|---|"]
-    what = {"ibm_points": "points", "ibm_correct": "support terms x 4 components",
-            "ibm_spread": "support terms x 3 components", "ibm_prepare": "support terms + 19 x u* nodes"}
+    what = {"ibm_points": "points", "ibm_correct": "support terms x components interpolated",
+            "ibm_spread": "support terms x components spread", "ibm_prepare": "volumes' support terms + 19 x u* nodes"}
     for name, r in res.get("rungs", {}).items():
         if not r.get("ibm_ns_per_term"):
             continue
@@ -315,10 +315,12 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
            "ibm_kernels_s": {k: v / steps for k, v in sorted(kernels.items(), key=lambda kv: -kv[1])}}
     out["ibm_over_fluid"] = out["ibm_step_s"] / out["fluid_step_s"]
     out["coupled_over_fluid"] = out["coupled_step_s"] / out["fluid_step_s"]
-    if ib.backend_step:
+    if ib.backend_step and "ibm_prepare" in st.ibm.step.KERNELS:
+        # the CPU's block forcing: its kernels against their work (the CUDA forcing has other kernels)
         out["ibm_work"] = forcing_work(st)
         out["ibm_ns_per_term"] = ns_per_term(out["ibm_kernels_s"], out["ibm_work"])
         out["ibm_prepare_split"] = prepare_split(st)
+    if ib.backend_step:
         # the same run on with the point-by-point forcing in the stepper's place, after one
         # step that compiles it
         forcing_op = next(o for o in st.operators if o.name == "immersed boundary")
@@ -332,20 +334,23 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
 
 
 def forcing_work(st) -> dict:
-    """What one forcing pass of the stepper's block forcing must do, counted on its last step: the
-    surface points, the terms of their supports (m^3 nodes a point: the interpolation reads 3
-    components and the row sums' 1 at each, the spreading adds 3, the volumes' spreading 1) and the
-    nodes whose u* is computed (the rows the boxes cover), with the 19 populations each reads.
-    The floor of each kernel is set by these counts, not by the grid (the fluid's work)."""
+    """What the stepper's block forcing must do a step, counted on its last step: the surface
+    points, the terms of their supports (m^3 nodes a point: each forcing pass interpolates 3
+    components there and spreads 3, the first pass also interpolates the row sums' volume field and
+    the preparing kernel spreads it, 1 component each, where the forcing is row-sum scaled) and the
+    nodes whose u* is computed (the rows the boxes cover), with the Q populations each reads. The
+    floor of each kernel is set by these counts, not by the grid (the fluid's work)."""
     bf, ib = st.ibm.step, st.ibm
     points = len(st.spheres.x) * len(ib.normals)
     terms = points * ib.m**3
+    volumes = bf.aux.shape[0]  # 1 with row-sum scaling, else 0
     rows = bf.rows_covered[0]  # after a step, the rows that step covered
     covered = int(np.maximum(rows[1] - rows[0], 0).sum())
     return {"points": points, "support_terms": terms, "ustar_nodes": covered,
             "fluid_nodes": st.fluid.nx * st.fluid.ny * st.fluid.nz,
-            "terms": {"ibm_points": points, "ibm_correct": 4 * terms, "ibm_spread": 3 * terms,
-                      "ibm_prepare": terms + 19 * covered}}
+            "terms": {"ibm_points": points, "ibm_correct": (3 * ib.iterations + volumes) * terms,
+                      "ibm_spread": 3 * ib.iterations * terms,
+                      "ibm_prepare": volumes * terms + st.fluid.h.shape[0] * covered}}
 
 
 def ns_per_term(kernels_s: dict, work: dict) -> dict:

@@ -129,8 +129,7 @@ def within(x, start, partners, cutoff, Lx, Ly):
     """The pairs of a candidate list (start, partners: build_neighbours') whose centres are closer
     than `cutoff` at the present positions, in the list's order: the collisions' list cut from the
     lubrication's longer one. A pair beyond 2a + skin cannot meet within the step, so dropping it
-    changes no predicted event; it only saves the pair tests (a third of them in a bed at the
-    lubrication cutoff 2.2a, a half at 2.4a)."""
+    changes no predicted event; it only saves pair tests."""
     n = start.shape[0] - 1
     c2 = cutoff * cutoff
     keep = np.empty(partners.shape[0], dtype=np.int64)
