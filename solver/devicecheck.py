@@ -15,6 +15,8 @@ check them without a GPU.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import contextlib
 import json
 import os
@@ -198,7 +200,7 @@ def profile(out: Path, scene: dict | None = None, steps: int = 300, warmup: int 
     rep = Report(Path(out) / "profile.json")
     if scene is None:
         scene = rep.attempt("scene", lambda: _paper_case_b(Path(out)))
-        if not isinstance(scene, dict):
+        if not isinstance(scene, Mapping):
             return rep.data
     rep.data["scene_name"] = scene["name"]
     st = Stepper(scene)

@@ -9,13 +9,14 @@ Every refusal names the dotted key and what is allowed.
 """
 from __future__ import annotations
 
-import copy
 import math
 import os
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from . import envelope, units
+from .config.frozen import Section, thaw
 from .config.overrides import apply_overrides
 from .config.paths import SCENES_DIR
 from .config.schema import validate_structure
@@ -24,6 +25,30 @@ from .errors import SceneError
 from .lattice import BYTES_PER_CELL
 from .backends.probe import problem as backend_problem
 from .particles import checks as sphere_checks
+from .particles.layout import Bed, read_bed
+
+
+# ----------------------------------------------------------------------------- the scene
+class Scene(Section):
+    """A scene validated once by `load_scene` and read-only from then on, so that no value can
+    change after the checks that admitted it: its sections as the schema filled them, what they
+    imply (`info`: cells, steps, relaxation times, the expected Mach number and its source,
+    memory; `speed`: the expected largest speed and its source) and, for a scene on a bed, the
+    bed dataset read once (`bed`). Everything that runs a scene reads it from here."""
+
+    __slots__ = ("info", "speed", "bed")
+
+    def __init__(self, data: Mapping, info: "SceneInfo", speed: tuple[float, str], bed: Bed | None):
+        super().__init__(data)
+        for name, value in (("info", info), ("speed", speed), ("bed", bed)):
+            object.__setattr__(self, name, value)
+
+    def __reduce__(self):
+        return Scene, (thaw(self), self.info, self.speed, self.bed)
+
+    def as_dict(self) -> dict:
+        """The scene as plain YAML data (a new dict, free to change and to load again)."""
+        return thaw(self)
 
 
 # ----------------------------------------------------------------------------- physics
@@ -77,19 +102,30 @@ def expected_speed(scene: dict) -> tuple[float, str]:
     return max(cands, key=lambda c: c[0])
 
 
-def scene_info(scene: dict) -> SceneInfo:
+def scene_info(scene: Mapping) -> SceneInfo:
+    """What a scene implies (a Scene's own, computed once by load_scene)."""
+    if isinstance(scene, Scene):
+        return scene.info
+    return _info(scene, expected_speed(scene))
+
+
+def _info(scene: Mapping, expected: tuple[float, str]) -> SceneInfo:
     d = scene["domain"]
     cells = d["nx"] * d["ny"] * d["nz"]
     tau, tau_m, magic = _relaxation(scene)
-    speed, source = expected_speed(scene)
+    speed, source = expected
     nbytes = BYTES_PER_CELL[scene["fluid"]["dtype"]] * cells + 4 * 8 * cells  # 2 lattices + moments
     if scene.get("particles"):
         nbytes += (3 + 3) * 8 * cells + cells  # force field, u* at the supports, support mask
     return SceneInfo(cells, scene["run"]["steps"], tau, tau_m, magic, units.mach(speed), source, nbytes)
 
 
-def physics_problems(scene: dict) -> list[str]:
-    info = scene_info(scene)
+def physics_problems(scene: Mapping, info: SceneInfo | None = None, speed: tuple[float, str] | None = None,
+                     bed: Bed | None = None) -> list[str]:
+    """What the values of a structurally valid scene make impossible (info, speed and bed: what
+    load_scene computed once; computed here when not given)."""
+    speed = expected_speed(scene) if speed is None else speed
+    info = _info(scene, speed) if info is None else info
     lim = scene["limits"]
     problems = []
     if info.tau <= lim["tau_min"]:
@@ -120,8 +156,8 @@ def physics_problems(scene: dict) -> list[str]:
         problems.append(f"'initial.amplitude' = {init['amplitude']} for random density noise; allowed: < 0.5")
     if init["kind"] == "shear" and scene["boundaries"]["z"] != "walls":
         problems.append("'initial.kind' = shear needs 'boundaries.z' = walls (the profile runs between them)")
-    problems.extend(sphere_checks.scene_problems(scene))
-    refuse, _ = envelope_findings(scene)
+    problems.extend(sphere_checks.scene_problems(scene, bed))
+    refuse, _ = envelope.assess(scene, *speed)
     if lim["envelope"] == "enforce":
         problems.extend(refuse)
     why = backend_problem(scene["run"]["backend"])
@@ -135,10 +171,10 @@ def physics_problems(scene: dict) -> list[str]:
     return problems
 
 
-def envelope_findings(scene: dict) -> tuple[list[str], list[str]]:
+def envelope_findings(scene: Mapping) -> tuple[list[str], list[str]]:
     """(refusals, warnings) of the measured stability envelope (solver/envelope.py) at the
     scene's largest expected speed."""
-    speed, source = expected_speed(scene)
+    speed, source = scene.speed if isinstance(scene, Scene) else expected_speed(scene)
     return envelope.assess(scene, speed, source)
 
 
@@ -169,11 +205,12 @@ def resolve_scene_path(name_or_path: str | os.PathLike) -> Path:
                      + ", ".join(sorted(s.stem for s in SCENES_DIR.glob("*.yaml"))) + ")")
 
 
-def load_scene(source: str | os.PathLike | dict, overrides: list[str] | None = None) -> dict:
-    """Read (path or dict), apply --set overrides, validate structure and physics; returns the
-    complete scene with defaults filled. Raises SceneError with every problem found."""
-    if isinstance(source, dict):
-        raw = copy.deepcopy(source)
+def load_scene(source: str | os.PathLike | Mapping, overrides: list[str] | None = None) -> Scene:
+    """Read (path, dict or Scene), apply --set overrides, validate structure and physics; returns the
+    complete scene with defaults filled, frozen, with what it implies (Scene). Raises SceneError
+    with every problem found."""
+    if isinstance(source, Mapping):
+        raw = thaw(source)
     else:
         path = resolve_scene_path(source)
         try:
@@ -186,11 +223,23 @@ def load_scene(source: str | os.PathLike | dict, overrides: list[str] | None = N
         raise SceneError("a scene must be a YAML mapping of sections")
     raw = apply_overrides(raw, overrides)
     scene = validate_structure(raw)
-    problems = physics_problems(scene)
+    bed = _bed_of(scene)
+    speed = expected_speed(scene)
+    info = _info(scene, speed)
+    problems = physics_problems(scene, info, speed, bed)
     if problems:
         raise SceneError(problems)
-    return scene
+    return Scene(scene, info, speed, bed)
 
 
-def dump_scene(scene: dict) -> str:
-    return dump_yaml(scene)
+def _bed_of(scene: dict) -> Bed | None:
+    """The scene's bed dataset, read once (None without one, or where it is missing: refused by
+    the sphere checks by name)."""
+    p = scene.get("particles") or {}
+    if not p.get("bed") or not os.path.exists(p["bed"]["path"]):
+        return None
+    return read_bed(p["bed"]["path"], p["radius"])
+
+
+def dump_scene(scene: Mapping) -> str:
+    return dump_yaml(thaw(scene))

@@ -16,6 +16,7 @@ import jsonschema
 from referencing import Registry, Resource
 
 from ..errors import SceneError
+from .frozen import thaw
 from .paths import SCENE_SCHEMA, SCHEMA_DIR
 from .yamlio import read_yaml_file
 
@@ -195,7 +196,8 @@ def section_defaults(dotted: str, given: dict | None = None) -> dict:
     """A section of the scene ('particles.ibm') with what `given` sets and the schema's
     defaults for the rest, validated."""
     sub = subschema(dotted)
-    found = problems(given or {}, sub, prefix=f"'{dotted}': ")
+    given = thaw(given or {})  # a loaded scene's section is read-only (config/frozen.py)
+    found = problems(given, sub, prefix=f"'{dotted}': ")
     if found:
         raise SceneError(found)
-    return fill_defaults(copy.deepcopy(given or {}), sub)
+    return fill_defaults(given, sub)

@@ -18,6 +18,8 @@ Everything is read from the dataset: its variables, and the scene stored in its 
 """
 from __future__ import annotations
 
+import copy
+import functools
 import math
 from pathlib import Path
 
@@ -29,8 +31,14 @@ from . import stationarity as st
 
 
 def scene_of(ds: xr.Dataset) -> dict:
-    """The complete (validated, defaults filled) scene the dataset was made with."""
-    return yaml.safe_load(ds.attrs["scene"])
+    """The complete (validated, defaults filled) scene the dataset was made with (a copy: parsed
+    once per scene text, since every measure of a dataset asks for it)."""
+    return copy.deepcopy(_parsed_scene(ds.attrs["scene"]))
+
+
+@functools.lru_cache(maxsize=64)
+def _parsed_scene(text: str) -> dict:
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def top_heights(z: np.ndarray, n_top: int) -> np.ndarray:

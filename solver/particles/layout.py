@@ -1,29 +1,42 @@
 """Where a scene's spheres are: the scene's own list, or a bed dataset (positions in radii)."""
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 import xarray as xr
 
 from ..config.enums import SphereKind
 
 
-def read_bed(path, a: float):
+class Bed(NamedTuple):
+    """A bed dataset's spheres as a scene reads them (read-only arrays: copied where they move)."""
+
+    x: np.ndarray       # centres, lattice units
+    kinds: np.ndarray   # SphereKind codes
+    attrs: dict         # the bed dataset's attributes
+
+
+def read_bed(path, a: float) -> Bed:
     """Centres (lattice units) and kinds of a bed dataset's spheres (positions stored in radii;
     fixed spheres stay fixed, the others are free), and the bed's attributes."""
     with xr.open_dataset(path) as ds:
         x = np.column_stack([ds.x.values, ds.y.values, ds.z.values]) * a
         kinds = np.where(ds.fixed.values.astype(bool), SphereKind.FIXED, SphereKind.FREE).astype(np.int8)
         attrs = dict(ds.attrs)
-    return x, kinds, attrs
+    x.flags.writeable = kinds.flags.writeable = False
+    return Bed(x, kinds, attrs)
 
 
-def sphere_list(scene: dict):
-    """(positions, velocities, angular velocities, kinds) of the scene's spheres."""
+def sphere_list(scene):
+    """(positions, velocities, angular velocities, kinds) of the scene's spheres (a loaded
+    Scene's bed as load_scene read it; otherwise read here)."""
     p = scene["particles"]
     if p.get("bed"):
-        x, kinds, _ = read_bed(p["bed"]["path"], p["radius"])
+        bed = getattr(scene, "bed", None) or read_bed(p["bed"]["path"], p["radius"])
+        x = bed.x.copy()
         z = np.zeros_like(x)
-        return x, z, z.copy(), kinds
+        return x, z, z.copy(), bed.kinds.copy()
     sph = p["spheres"]
     return ([s["position"] for s in sph], [s["velocity"] for s in sph], [s["angular_velocity"] for s in sph],
             [s["kind"] for s in sph])

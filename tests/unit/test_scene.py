@@ -117,3 +117,49 @@ def test_sphere_speeds_enter_the_mach_check():
     assert info.mach_source == "Stokes settling velocity of the free spheres"
     msg = refused("particles.spheres.0.kind=prescribed", "particles.spheres.0.velocity=[0.6, 0, 0]", base="sphere_settling")
     assert "surface speed of particles.spheres[0]" in msg
+
+
+def test_a_loaded_scene_is_read_only_and_implies_what_it_implies_once(tmp_path, monkeypatch):
+    """load_scene validates once and freezes what it admitted: no value can be changed after the
+    checks (at any depth), the expected speed and the relaxation are computed once, and the bed
+    dataset is read once for the checks and the spheres alike."""
+    import numpy as np
+    import xarray as xr
+
+    import solver.particles.checks as checks
+    import solver.particles.layout as layout
+    import solver.scene as scene_mod
+    from solver.cases import case_scene
+    from solver.particles.spheres import from_scene
+    from solver.scene import scene_warnings
+
+    bed = tmp_path / "bed.nc"
+    xr.Dataset({"x": ("particle", [5.0, 10.0]), "y": ("particle", [5.0, 5.0]), "z": ("particle", [1.0, 3.5]),
+                "fixed": ("particle", np.array([1, 0], dtype=np.int8))},
+               attrs={"L_over_a": 20.0, "W_over_a": 10.0, "bed_height": 3.5}).to_netcdf(bed)
+    reads, speeds = [], []
+    real_read, real_speed = layout.read_bed, scene_mod.expected_speed
+    for mod in (layout, checks, scene_mod):
+        monkeypatch.setattr(mod, "read_bed", lambda *a: reads.append(a) or real_read(*a))
+    monkeypatch.setattr(scene_mod, "expected_speed", lambda s: speeds.append(1) or real_speed(s))
+
+    scene = load_scene(case_scene("B", "smoke", str(bed), 3.5))
+    assert scene_info(scene) is scene.info and scene.info.tau == pytest.approx(0.8)  # nu = 0.1
+    scene_warnings(scene)
+    x = from_scene(scene).x
+    assert x.shape == (2, 3) and x[1, 2] == pytest.approx(3.5 * 3.0)
+    assert len(reads) == 1 and len(speeds) == 1
+
+    with pytest.raises(TypeError):
+        scene["particles"]["radius"] = 4.0
+    with pytest.raises(TypeError):
+        scene["walls"]["top"]["velocity"][0] = 0.0  # lists are tuples
+    with pytest.raises(AttributeError):
+        scene.info = None
+    with pytest.raises(ValueError):
+        scene.bed.x[0, 0] = 1.0
+    plain = scene.as_dict()
+    plain["particles"]["radius"] = 4.0  # a plain copy, free to change
+    assert scene["particles"]["radius"] == 3.0
+    again = load_scene(scene)
+    assert again == scene and again.info == scene.info and again is not scene

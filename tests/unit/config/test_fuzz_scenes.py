@@ -53,7 +53,7 @@ def _bad_value(value, schema, choice):
 @st.composite
 def bad_scenes(draw):
     name = draw(st.sampled_from(SCENES))
-    scene = load_scene(name)
+    scene = load_scene(name).as_dict()  # a loaded scene is read-only: break a copy
     schema = load_schema()
     leaves = [lf for lf in _leaves(scene, schema) if lf[0][0] not in ("name", "description")]
     path, value, sub = draw(st.sampled_from(leaves))
