@@ -40,7 +40,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from ..kernels.tables import CX, CY, CZ, FCX as CXF, FCY as CYF, FCZ as CZF
+from ..kernels.tables import CX, CY, CZ
 from .fluid import _gather_row, bounce_back
 from ..kernels.ibm import delta1, interp_point, point_force, sphere_total, surface_point
 from .ibm import _dealt
@@ -402,13 +402,12 @@ def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin,
             _spread_into(K0, K1, w, wts[:, 0], dV, i0, wts, porder, pstart, n, origin, extent, order, starts,
                          z_periodic, bn, aux, af, ii, jj)
         buf = np.empty((nq, nx), dtype=h.dtype)
-        acc = np.empty((4, nx))
         for K in range(K0, K1):
-            _ustar_plane(h, K, cur, buf, acc, z_periodic, uwall, g, ustar)
+            _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar)
 
 
 @njit(cache=True, inline="always")
-def _ustar_plane(h, K, cur, buf, acc, z_periodic, uwall, g, ustar):
+def _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar):
     """u* on the row ranges of plane K that this step covers (prepare_slabs)."""
     nq, nz, ny, nx = h.shape
     for j in range(ny):
@@ -420,26 +419,54 @@ def _ustar_plane(h, K, cur, buf, acc, z_periodic, uwall, g, ustar):
             _gather_row(h, K, j, buf, z_periodic, uwall)
         else:
             _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
-        # the moments along the row, each node's populations summed in the order q = 0..18
-        # (contiguous loops over x, as the fluid's row moments)
+        # each node's moments, its populations summed in the order q = 0..18 (_moments_at)
         for i in range(lo, hi):
-            acc[0, i] = 0.0
-            acc[1, i] = 0.0
-            acc[2, i] = 0.0
-            acc[3, i] = 0.0
-        for q in range(nq):
-            cxq, cyq, czq = CXF[q], CYF[q], CZF[q]
-            for i in range(lo, hi):
-                f = buf[q, i]
-                acc[0, i] += f
-                acc[1, i] += cxq * f
-                acc[2, i] += cyq * f
-                acc[3, i] += czq * f
-        for i in range(lo, hi):
-            inv = 1.0 / (1.0 + acc[0, i])
-            ustar[0, K, j, i] = (acc[1, i] + 0.5 * g[0]) * inv
-            ustar[1, K, j, i] = (acc[2, i] + 0.5 * g[1]) * inv
-            ustar[2, K, j, i] = (acc[3, i] + 0.5 * g[2]) * inv
+            r, mx, my, mz = _moments_at(buf, i)
+            inv = 1.0 / (1.0 + r)
+            ustar[0, K, j, i] = (mx + 0.5 * g[0]) * inv
+            ustar[1, K, j, i] = (my + 0.5 * g[1]) * inv
+            ustar[2, K, j, i] = (mz + 0.5 * g[2]) * inv
+
+
+@njit(cache=True, inline="always")
+def _moments_at(buf, i):
+    """rho - 1 and the momentum sum_q c_q f_q of node i of a gathered row, each sum over q = 0..18
+    in that order with the zero-velocity terms kept (0.0 * f), so that every result, signed zeros
+    included, is that of the loop sum over q (acc += c_q f, from 0.0) with the lattice's tables
+    (tests/unit/backends/test_ibm_blocks.py checks both); written out, the four sums stay in
+    registers instead of an accumulator row per q."""
+    f0 = buf[0, i]
+    f1 = buf[1, i]
+    f2 = buf[2, i]
+    f3 = buf[3, i]
+    f4 = buf[4, i]
+    f5 = buf[5, i]
+    f6 = buf[6, i]
+    f7 = buf[7, i]
+    f8 = buf[8, i]
+    f9 = buf[9, i]
+    f10 = buf[10, i]
+    f11 = buf[11, i]
+    f12 = buf[12, i]
+    f13 = buf[13, i]
+    f14 = buf[14, i]
+    f15 = buf[15, i]
+    f16 = buf[16, i]
+    f17 = buf[17, i]
+    f18 = buf[18, i]
+    r = (0.0 + 1.0 * f0 + 1.0 * f1 + 1.0 * f2 + 1.0 * f3 + 1.0 * f4 + 1.0 * f5 + 1.0 * f6 + 1.0 * f7
+          + 1.0 * f8 + 1.0 * f9 + 1.0 * f10 + 1.0 * f11 + 1.0 * f12 + 1.0 * f13 + 1.0 * f14 + 1.0 * f15
+          + 1.0 * f16 + 1.0 * f17 + 1.0 * f18)
+    mx = (0.0 + 0.0 * f0 + 1.0 * f1 + -1.0 * f2 + 0.0 * f3 + 0.0 * f4 + 0.0 * f5 + 0.0 * f6 + 1.0 * f7
+           + -1.0 * f8 + 1.0 * f9 + -1.0 * f10 + 1.0 * f11 + -1.0 * f12 + 1.0 * f13 + -1.0 * f14 + 0.0 * f15
+           + 0.0 * f16 + 0.0 * f17 + 0.0 * f18)
+    my = (0.0 + 0.0 * f0 + 0.0 * f1 + 0.0 * f2 + 1.0 * f3 + -1.0 * f4 + 0.0 * f5 + 0.0 * f6 + 1.0 * f7
+           + -1.0 * f8 + -1.0 * f9 + 1.0 * f10 + 0.0 * f11 + 0.0 * f12 + 0.0 * f13 + 0.0 * f14 + 1.0 * f15
+           + -1.0 * f16 + 1.0 * f17 + -1.0 * f18)
+    mz = (0.0 + 0.0 * f0 + 0.0 * f1 + 0.0 * f2 + 0.0 * f3 + 0.0 * f4 + 1.0 * f5 + -1.0 * f6 + 0.0 * f7
+           + 0.0 * f8 + 0.0 * f9 + 0.0 * f10 + 1.0 * f11 + -1.0 * f12 + -1.0 * f13 + 1.0 * f14 + 1.0 * f15
+           + -1.0 * f16 + -1.0 * f17 + 1.0 * f18)
+    return r, mx, my, mz
 
 
 @njit(cache=True, inline="always")

@@ -15,7 +15,8 @@ import numba
 import numpy as np
 import pytest
 
-from solver.backends.cpu.ibm_blocks import _weights, block_size
+from solver.backends.cpu.ibm_blocks import _moments_at, _weights, block_size
+from solver.backends.kernels.tables import FCX, FCY, FCZ
 from solver.config.settings import Forcing
 from solver.fluid import Fluid
 from solver.ibm import SphereBoundary, delta1
@@ -69,6 +70,30 @@ def test_one_root_weights_are_the_three_point_kernel():
         assert wts[0, 0].sum() == pytest.approx(1.0, abs=1e-15)
         assert (r * wts[0, 0]).sum() == pytest.approx(0.0, abs=1e-15)
         assert (wts[0, 0] ** 2).sum() == pytest.approx(0.5, abs=1e-15)
+
+
+def test_u_star_moments_are_the_lattice_sums_bit_for_bit():
+    """u*'s moments at a node (_moments_at, the four sums written out) are rho - 1 = sum_q f_q and
+    sum_q c_q f_q with the lattice's velocity tables, summed over q = 0..18 from 0.0 as the loop
+    over the tables sums them: the same bits, signed zeros included (a row at rest, a row of
+    negative zeros, mixed), so the forcing's numbers do not change with the faster form."""
+    rng = np.random.default_rng(3)
+    buf = rng.normal(0.0, 1e-2, (19, 40))
+    buf[:, 0] = 0.0
+    buf[:, 1] = -0.0
+    buf[::2, 2] = -0.0
+    buf[1::2, 3] = 0.0
+    buf[:, 4] = -buf[:, 5]
+    for i in range(buf.shape[1]):
+        want = [0.0, 0.0, 0.0, 0.0]
+        for q in range(19):
+            f = float(buf[q, i])
+            want[0] += f
+            want[1] += float(FCX[q]) * f
+            want[2] += float(FCY[q]) * f
+            want[3] += float(FCZ[q]) * f
+        got = _moments_at(buf, i)
+        assert np.array(got).tobytes() == np.array(want).tobytes(), i
 
 
 def test_every_support_fits_its_block():
