@@ -15,14 +15,13 @@ check them without a GPU.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import contextlib
 import json
 import os
 import sys
 import time
 import traceback
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np

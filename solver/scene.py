@@ -120,12 +120,9 @@ def _info(scene: Mapping, expected: tuple[float, str]) -> SceneInfo:
     return SceneInfo(cells, scene["run"]["steps"], tau, tau_m, magic, units.mach(speed), source, nbytes)
 
 
-def physics_problems(scene: Mapping, info: SceneInfo | None = None, speed: tuple[float, str] | None = None,
-                     bed: Bed | None = None) -> list[str]:
+def physics_problems(scene: Mapping, info: SceneInfo, speed: tuple[float, str], bed: Bed | None) -> list[str]:
     """What the values of a structurally valid scene make impossible (info, speed and bed: what
-    load_scene computed once; computed here when not given)."""
-    speed = expected_speed(scene) if speed is None else speed
-    info = _info(scene, speed) if info is None else info
+    load_scene computed once for it)."""
     lim = scene["limits"]
     problems = []
     if info.tau <= lim["tau_min"]:

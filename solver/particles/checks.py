@@ -11,7 +11,6 @@ from ..calibration.table import a_g_for_scene
 from ..config.enums import SphereKind
 from ..config.settings import Forcing
 from ..errors import SceneError
-from .layout import read_bed
 
 
 def expected_speed(scene: dict) -> tuple[float, str]:
@@ -36,11 +35,11 @@ def expected_speed(scene: dict) -> tuple[float, str]:
     return best
 
 
-def scene_problems(scene, bed=None) -> list[str]:
+def scene_problems(scene, bed) -> list[str]:
     """What makes a scene's spheres impossible: overlaps with each other or with the walls,
     centres outside the domain, a missing calibration entry (too light free spheres are the
-    measured envelope's: solver/envelope.py). `bed`: the scene's bed dataset already read
-    (solver/particles/layout.py: read_bed), read here when not given."""
+    measured envelope's: solver/envelope.py). `bed`: the scene's bed dataset as load_scene read it
+    (solver/particles/layout.py: read_bed; None where the scene has none or its file is missing)."""
     p = scene.get("particles")
     if not p:
         return []
@@ -55,7 +54,7 @@ def scene_problems(scene, bed=None) -> list[str]:
         path = p["bed"]["path"]
         if not os.path.exists(path):
             return problems + [f"'particles.bed.path' = {path!r}: no such file (make one with python -m solver bed -o {path})"]
-        x, kinds, attrs = bed or read_bed(path, a)
+        x, kinds, attrs = bed
         for key, n, name in (("L_over_a", L[0], "nx"), ("W_over_a", L[1], "ny")):
             if abs(float(attrs[key]) * a - n) > 1e-6:
                 problems.append(f"the bed is {attrs[key]:g} radii long in {name[1]} but 'domain.{name}' = {n:g} is not "

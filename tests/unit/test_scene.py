@@ -126,7 +126,6 @@ def test_a_loaded_scene_is_read_only_and_implies_what_it_implies_once(tmp_path, 
     import numpy as np
     import xarray as xr
 
-    import solver.particles.checks as checks
     import solver.particles.layout as layout
     import solver.scene as scene_mod
     from solver.cases import case_scene
@@ -139,7 +138,7 @@ def test_a_loaded_scene_is_read_only_and_implies_what_it_implies_once(tmp_path, 
                attrs={"L_over_a": 20.0, "W_over_a": 10.0, "bed_height": 3.5}).to_netcdf(bed)
     reads, speeds = [], []
     real_read, real_speed = layout.read_bed, scene_mod.expected_speed
-    for mod in (layout, checks, scene_mod):
+    for mod in (layout, scene_mod):
         monkeypatch.setattr(mod, "read_bed", lambda *a: reads.append(a) or real_read(*a))
     monkeypatch.setattr(scene_mod, "expected_speed", lambda s: speeds.append(1) or real_speed(s))
 
