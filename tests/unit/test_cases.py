@@ -99,3 +99,28 @@ def test_lengths_of_another_profile_keep_its_run_in_both_time_scales():
     assert own["run"]["steps"] > 40 * paper["run"]["steps"]  # the paper's own 300/gamma
     with pytest.raises(SceneError, match="unknown profile"):
         case_scene("B", "paper", "bed.nc", 9.0, lengths_of="fast")
+
+
+def test_the_catalogue_is_validated_once_per_content_and_handed_out_as_copies(tmp_path, monkeypatch):
+    # a `case` run used to validate cases.yaml twice (its refusals, then the scene); the read is
+    # now made once per content of the file, and what a caller changes stays its own
+    import shutil
+
+    from solver.config import catalogue
+    from solver.config.paths import CASES
+
+    calls = []
+    real = catalogue.validated_file
+    monkeypatch.setattr(catalogue, "validated_file", lambda p, s: calls.append(p) or real(p, s))
+    f = tmp_path / "cases.yaml"
+    shutil.copy(CASES, f)
+    first = load_cases(f)
+    first["B"]["theta"] = 99.0
+    second = load_cases(f)
+    assert len(calls) == 1 and second["B"]["theta"] == 0.20
+    # the same size and (within the clock's granularity) the same time, other bytes: read again
+    f.write_text(f.read_text().replace("B: {theta: 0.20,", "B: {theta: 0.25,"))
+    assert load_cases(f)["B"]["theta"] == 0.25 and len(calls) == 2
+    f.unlink()  # a missing file is still refused by the reader, naming it
+    with pytest.raises(FileNotFoundError, match="cases.yaml"):
+        load_cases(f)
