@@ -44,12 +44,9 @@ def generate(shape: tuple[int, int, int], force: str, dtype: str, omega_p: float
     nx, ny, nz = (int(n) for n in shape)
     imports = ["import numpy as np", "from numba import njit, prange",
                "from solver.backends.cpu.fluid import _gather_row", "from solver.lattice import W"]
+    parallel = nx * ny * nz >= PARALLEL_MIN_CELLS
+    decorator = f"@njit(parallel={parallel}, boundscheck=False, fastmath={{'contract'}}, cache=True)"
     kernel = [
-        "",
-        "",
-        f"@njit(parallel={nx * ny * nz >= PARALLEL_MIN_CELLS}, boundscheck=False, fastmath={{'contract'}}, cache=True)",
-        "def stream_collide(h_in, h_out, z_periodic, uwall, g, field):",
-        '    """h_in (post-collision f*(t) - w) -> h_out (f*(t+1) - w): solver/backends/kernels/trt.py."""',
         "    gx = DT(g[0])",
         "    gy = DT(g[1])",
         "    gz = DT(g[2])",
@@ -65,7 +62,7 @@ def generate(shape: tuple[int, int, int], force: str, dtype: str, omega_p: float
         "            for x in range(NX):",
     ]
     return module("solver/backends/cpu/codegen.py", GENERATOR_VERSION, shape, force, dtype, omega_p, omega_m, imports,
-                  kernel, 16, _load, _field, _store)
+                  decorator, "h_in, h_out, z_periodic, uwall, g, field", kernel, 16, _load, _field, _store)
 
 
 # the compiled kernel of a specialisation: stream_collide_kernel(shape, force, dtype, omega_p, omega_m)

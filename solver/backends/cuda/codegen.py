@@ -36,11 +36,6 @@ def generate(shape: tuple[int, int, int], force: str, dtype: str, omega_p: float
     forcing mode, the dtype and the two relaxation rates."""
     imports = ["import numpy as np", "from numba import cuda", "from solver.backends.cuda.fluid import pull"]
     kernel = [
-        "",
-        "",
-        "@cuda.jit",
-        "def stream_collide(h_in, h_out, z_periodic, ubx, uby, utx, uty, g0, g1, g2, field):",
-        '    """h_in (post-collision f*(t) - w) -> h_out (f*(t+1) - w): solver/backends/kernels/trt.py."""',
         "    i = cuda.grid(1)",
         "    if i >= PLANE:",
         "        return",
@@ -52,7 +47,8 @@ def generate(shape: tuple[int, int, int], force: str, dtype: str, omega_p: float
         "    gz = DT(g2)",
     ]
     return module("solver/backends/cuda/codegen.py", GENERATOR_VERSION, shape, force, dtype, omega_p, omega_m, imports,
-                  kernel, 4, _load, _field, _store)
+                  "@cuda.jit", "h_in, h_out, z_periodic, ubx, uby, utx, uty, g0, g1, g2, field", kernel, 4, _load,
+                  _field, _store)
 
 
 # the kernel of a specialisation (compiled by numba-cuda at its first launch):

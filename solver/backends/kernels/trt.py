@@ -118,15 +118,19 @@ def cell(p: str, force: str, k: Consts, load, field, store) -> list[str]:
 
 
 def module(emitter: str, version: str, shape, force: str, dtype: str, omega_p: float, omega_m: float,
-           imports: list[str], kernel: list[str], indent: int, load, field, store) -> str:
-    """The source of a generated module: its head (module_head), the lines `kernel` that open the
-    emitter's kernel and its loop, and the cell (indented by `indent`, reading and writing as load,
-    field and store say) in the innermost loop."""
+           imports: list[str], decorator: str, signature: str, kernel: list[str], indent: int, load, field,
+           store) -> str:
+    """The source of a generated module: its head (module_head), the kernel `stream_collide`
+    (its decorator line and parameters as the emitter writes them), the lines `kernel` that open
+    its loop, and the cell (indented by `indent`, reading and writing as load, field and store
+    say) in the innermost loop."""
     check_force(force)
     k = Consts(omega_p, omega_m)
     body = cell(" " * indent, force, k, load, field, store)
     head = module_head(emitter, version, shape, force, dtype, omega_p, omega_m, k, imports)
-    return "\n".join(head + kernel + body) + "\n"
+    opening = ["", "", decorator, f"def stream_collide({signature}):",
+               '    """h_in (post-collision f*(t) - w) -> h_out (f*(t+1) - w): solver/backends/kernels/trt.py."""']
+    return "\n".join(head + opening + kernel + body) + "\n"
 
 
 def module_head(emitter: str, version: str, shape, force: str, dtype: str, omega_p: float, omega_m: float,
