@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from solver.config.catalogue import load_cases
 from solver.contract import measures
 from solver.contract.files import atomic_write, write_arrays
 
@@ -119,13 +120,37 @@ def write_numbers(per_case: dict, path: Path) -> Path:
 
 
 def stored_numbers(keep: Path, made: set[str]) -> dict:
-    """The numbers that the folder `keep` stored (case_numbers.json) of its runs not in `made`;
-    {} for a folder written before they were stored: its runs join a number over several runs
-    through their stored rows only (kept_rows)."""
-    path = Path(keep) / NUMBERS_FILE
-    if not path.exists():
-        return {}
-    return {c: v for c, v in json.loads(path.read_text()).items() if c not in made}
+    """The numbers that the folder `keep` stored of its runs not in `made`: case_numbers.json's,
+    and, for a run of its runs.csv that the file does not hold (one joined before the file was
+    written), what its row holds (row_numbers), so that a sweep still finds the run (its onset
+    reads the flux, its standard error, the moving fraction and whether the run was developed);
+    what needs the run's dataset (the force statistics) stays missing from it."""
+    keep = Path(keep)
+    path = keep / NUMBERS_FILE
+    out = json.loads(path.read_text()) if path.exists() else {}
+    if (keep / "runs.csv").exists():
+        for row in read_csv(keep / "runs.csv"):
+            out.setdefault(row["case"], row_numbers(row))
+    return {c: v for c, v in out.items() if c not in made}
+
+
+def row_numbers(row: dict) -> dict:
+    """A runs.csv row (read_csv) as the run's numbers: its values under their names in
+    case_numbers (an empty cell NaN, `developed` a bool), with the targets of its case
+    (config/cases.yaml: theta_target, Re_target) beside them."""
+    text = {"case", "profile", "machine", "git_revision", "not_developed_because"}
+    out = {}
+    for k, v in row.items():
+        if k == "developed":
+            out[k] = v in ("True", "true", 1.0)
+        elif k in text:
+            out[k] = v
+        else:
+            out[k] = float("nan") if v == "" else v
+    case = load_cases().get(row["case"])
+    if case is not None:
+        out["theta_target"], out["Re_target"] = case["theta"], case["Re"]
+    return out
 
 
 def kept_rows(keep: Path, tables: dict[str, list[dict]], made: set[str]) -> dict:

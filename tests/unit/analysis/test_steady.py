@@ -78,19 +78,19 @@ def test_a_folder_in_other_columns_is_refused(tmp_path):
 def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_path):
     """The sweep's P(F_z* > 1) over theta >= 0.15 reads every run of the Re 0.12 sweep: with case C
     kept (its numbers in case_numbers.json) and only B+ new, it is C's value, not empty; a run
-    made again replaces its stored numbers; a folder without the file gives none (its kept runs
-    join through their stored rows alone)."""
+    made again replaces its stored numbers; a folder without the file gives what its runs.csv rows
+    hold (below)."""
     from analysis.steady import NUMBERS_FILE, stored_numbers, write_numbers
 
     for p in STORED.glob("*.csv"):
         shutil.copy(p, tmp_path / p.name)
-    assert stored_numbers(tmp_path, {"B_plus"}) == {}
+    assert set(stored_numbers(tmp_path, {"B_plus"})) == {r["case"] for r in _read(STORED / "runs.csv")} - {"B_plus"}
     c = {"theta_target": 0.42, "Re_target": 0.12, "developed": True, "P_Fz_gt_1": 0.0995, "P_Fx_gt_1": 0.393,
          "k_star_mean": float("nan")}
     write_numbers({"C": c}, tmp_path / NUMBERS_FILE)
     kept = stored_numbers(tmp_path, {"B_plus"})
     assert kept["C"]["P_Fz_gt_1"] == 0.0995 and kept["C"]["k_star_mean"] != kept["C"]["k_star_mean"]  # NaN back
-    assert stored_numbers(tmp_path, {"C"}) == {}
+    assert "C" not in stored_numbers(tmp_path, {"C"})  # a run made again: its stored numbers give way
     new = {"B_plus": {"solids_flow_rate": 0.03, "developed": True}}
     tables = _new_run("B_plus")
     tables["numbers"] = numbers_table({**kept, **new})
@@ -101,3 +101,30 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
     # without C's numbers the row would be empty: the join must not depend on which datasets are given
     alone = {r["quantity"]: r for r in numbers_table(new) if r["case"].startswith("sweep Re 0.12")}
     assert alone["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] is None
+
+
+def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_path):
+    """Runs joined before case_numbers.json existed (A, B, B2 of the stored folder) are in its
+    runs.csv only; their rows give a sweep what its onset reads (flux, its standard error, the
+    moving fraction, developed, the targets), so the Re 0.12 sweep counts A and B (its theta 0.10
+    and 0.20, `same_as` them) among its runs instead of calling them not run; what needs their
+    datasets (the force statistics) stays missing, not zero."""
+    import math
+
+    from analysis.numbers import onset_intervals, with_aliases
+    from analysis.steady import NUMBERS_FILE, stored_numbers
+
+    for p in list(STORED.glob("*.csv")) + [STORED / NUMBERS_FILE]:
+        shutil.copy(p, tmp_path / p.name)
+    runs = {r["case"]: r for r in _read(STORED / "runs.csv")}
+    kept = stored_numbers(tmp_path, set())
+    b = kept["B"]
+    assert b["solids_flow_rate"] == float(runs["B"]["solids_flow_rate"]) and b["developed"] is True
+    assert kept["A"]["developed"] is False and kept["A"]["not_developed_because"] == runs["A"]["not_developed_because"]
+    assert (b["theta_target"], b["Re_target"]) == (0.20, 0.12)
+    assert math.isnan(b.get("P_Fz_gt_1", math.nan))
+    # the stored file's own numbers win over the row's
+    assert "P_Fz_gt_1" in kept["C"]
+    sweep = onset_intervals(with_aliases(kept))[(0.12, 4.0)]
+    assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["cases"])
+    assert "S_Re0p12_rr4_th0p1" not in sweep["missing"] and "S_Re0p12_rr4_th0p2" not in sweep["missing"]
