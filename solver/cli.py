@@ -138,16 +138,16 @@ def _run_and_write(scene, out, cp, budget, progress, resume_other_code, attrs) -
 
 def _bed_height(path) -> float:
     """The bed height of a bed dataset (python -m solver bed), or a refusal that names the file."""
-    import xarray as xr
+    from .particles.layout import read_bed
 
     if not Path(path).is_file():
         raise SceneError(f"--bed {path}: no such file (make one with python -m solver bed -o {path})")
     try:
-        with xr.open_dataset(path) as ds:
-            return float(ds.attrs["bed_height"])
-    except KeyError:
-        raise SceneError(f"--bed {path} is not a bed dataset (no bed_height: make one with python -m solver bed)") \
-            from None
+        # the read load_scene makes of the same file for the spheres (read once per content)
+        return float(read_bed(path, 1.0).attrs["bed_height"])
+    except (KeyError, AttributeError):  # no bed_height, or no sphere variables
+        raise SceneError(f"--bed {path} is not a bed dataset (no bed_height or no spheres: make one with "
+                         "python -m solver bed)") from None
     except (OSError, ValueError, RuntimeError) as exc:
         raise SceneError(f"--bed {path} cannot be read as netCDF ({' '.join(str(exc).split())})") from None
 

@@ -1,6 +1,9 @@
 """Where a scene's spheres are: the scene's own list, or a bed dataset (positions in radii)."""
 from __future__ import annotations
 
+import functools
+import hashlib
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -19,13 +22,25 @@ class Bed(NamedTuple):
 
 def read_bed(path, a: float) -> Bed:
     """Centres (lattice units) and kinds of a bed dataset's spheres (positions stored in radii;
-    fixed spheres stay fixed, the others are free), and the bed's attributes."""
+    fixed spheres stay fixed, the others are free), and the bed's attributes. The file is opened
+    once per content (a case asks for its bed's height before its scene exists, then load_scene
+    for its spheres): keyed by the file's bytes, so a bed written again is read again."""
+    path = Path(path)
+    x, kinds, attrs = _bed_file(str(path.resolve()), hashlib.sha256(path.read_bytes()).hexdigest())
+    xa = x * a
+    xa.flags.writeable = False
+    return Bed(xa, kinds, dict(attrs))
+
+
+@functools.lru_cache(maxsize=8)
+def _bed_file(path: str, digest: str) -> tuple[np.ndarray, np.ndarray, dict]:
+    """A bed file's centres in radii, kinds (read-only) and attributes."""
     with xr.open_dataset(path) as ds:
-        x = np.column_stack([ds.x.values, ds.y.values, ds.z.values]) * a
+        x = np.column_stack([ds.x.values, ds.y.values, ds.z.values])
         kinds = np.where(ds.fixed.values.astype(bool), SphereKind.FIXED, SphereKind.FREE).astype(np.int8)
         attrs = dict(ds.attrs)
     x.flags.writeable = kinds.flags.writeable = False
-    return Bed(x, kinds, attrs)
+    return x, kinds, attrs
 
 
 def sphere_list(scene):

@@ -162,3 +162,29 @@ def test_a_loaded_scene_is_read_only_and_implies_what_it_implies_once(tmp_path, 
     assert scene["particles"]["radius"] == 3.0
     again = load_scene(scene)
     assert again == scene and again.info == scene.info and again is not scene
+
+
+def test_a_case_opens_its_bed_once_and_a_rewritten_bed_is_read_again(tmp_path, monkeypatch, capsys):
+    """`case` needs the bed's height before its scene exists and load_scene the bed's spheres: one
+    opening of the file serves both (the read is kept per content of the file), and a bed written
+    again under the same name is read again."""
+    import numpy as np
+    import xarray as xr
+
+    import solver.particles.layout as layout
+    from solver.cli import main
+
+    def write(z_top):
+        xr.Dataset({"x": ("particle", [5.0, 10.0]), "y": ("particle", [5.0, 5.0]), "z": ("particle", [1.0, z_top]),
+                    "fixed": ("particle", np.array([1, 0], dtype=np.int8))},
+                   attrs={"L_over_a": 20.0, "W_over_a": 10.0, "bed_height": z_top}).to_netcdf(bed)
+
+    bed = tmp_path / "bed.nc"
+    write(3.5)
+    opened = []
+    real = xr.open_dataset
+    monkeypatch.setattr(layout.xr, "open_dataset", lambda *a, **k: opened.append(a[0]) or real(*a, **k))
+    assert main(["case", "B", "--profile", "smoke", "--bed", str(bed), "--print-scene"]) == 0
+    assert len(opened) == 1
+    write(3.25)
+    assert layout.read_bed(bed, 2.0).x[1, 2] == 6.5 and len(opened) == 2
