@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import copy
 import functools
-import hashlib
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import SceneError
+from .once import per_content
 from .paths import CASES, PROFILES
 from .schema import default_of, fill_defaults, load_schema, validated_file
 
@@ -28,30 +28,12 @@ PHYSICS_KEYS = {"density_ratio": "particles.density_ratio", "restitution": "part
 _LABELS = ("name", "same_as", "note")
 
 
-def _once(read, path) -> dict:
-    """read(path), made once per content of the file and handed out as a copy, since callers may
-    change what they get: a `case` run asked for the catalogue twice (its refusals, then the
-    scene), each time validating every case against the schema. Keyed by the file's bytes, not
-    its modification time, whose granularity lets two quick writes look alike. A file that cannot
-    be read is passed to read, for its own refusal."""
-    path = Path(path)
-    try:
-        digest = hashlib.sha256(path.read_bytes()).hexdigest()
-    except OSError:
-        return read(path)
-    return copy.deepcopy(_read_version(read, str(path.resolve()), digest))
-
-
-@functools.lru_cache(maxsize=16)
-def _read_version(read, path: str, digest: str) -> dict:
-    return read(Path(path))
-
-
 def load_cases(path: Path = CASES) -> dict:
     """Every case with its defaults filled in (cases.yaml `defaults`, then the scene schema's for
     PHYSICS_KEYS); `same_as` entries resolve to their case's settings. Read and checked once per
-    version of the file (_once): a caller gets its own copy."""
-    return _once(_read_cases, path)
+    content of the file (per_content: a case asked twice, validating every case each time); a
+    caller gets its own copy."""
+    return copy.deepcopy(per_content(_read_cases, path))
 
 
 def _read_cases(path: Path) -> dict:
@@ -77,8 +59,9 @@ def _read_cases(path: Path) -> dict:
 def load_profiles(path: Path = PROFILES) -> dict:
     """Every profile, with the profiles schema's own defaults (snapshots, checkpoints) filled;
     the keys that are scene keys (ibm, dtype, mach_max) stay as given, so that the scene schema
-    fills what a profile leaves out. Read and checked once per version of the file (_once)."""
-    return _once(_read_profiles, path)
+    fills what a profile leaves out. Read and checked once per content of the file, handed out
+    as a copy."""
+    return copy.deepcopy(per_content(_read_profiles, path))
 
 
 def _read_profiles(path: Path) -> dict:

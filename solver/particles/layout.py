@@ -1,15 +1,13 @@
 """Where a scene's spheres are: the scene's own list, or a bed dataset (positions in radii)."""
 from __future__ import annotations
 
-import functools
-import hashlib
-from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 import xarray as xr
 
 from ..config.enums import SphereKind
+from ..config.once import per_content
 
 
 class Bed(NamedTuple):
@@ -25,15 +23,13 @@ def read_bed(path, a: float) -> Bed:
     fixed spheres stay fixed, the others are free), and the bed's attributes. The file is opened
     once per content (a case asks for its bed's height before its scene exists, then load_scene
     for its spheres): keyed by the file's bytes, so a bed written again is read again."""
-    path = Path(path)
-    x, kinds, attrs = _bed_file(str(path.resolve()), hashlib.sha256(path.read_bytes()).hexdigest())
+    x, kinds, attrs = per_content(_bed_file, path)
     xa = x * a
     xa.flags.writeable = False
     return Bed(xa, kinds, dict(attrs))
 
 
-@functools.lru_cache(maxsize=8)
-def _bed_file(path: str, digest: str) -> tuple[np.ndarray, np.ndarray, dict]:
+def _bed_file(path) -> tuple[np.ndarray, np.ndarray, dict]:
     """A bed file's centres in radii, kinds (read-only) and attributes."""
     with xr.open_dataset(path) as ds:
         x = np.column_stack([ds.x.values, ds.y.values, ds.z.values])
