@@ -11,7 +11,6 @@ is built here; solver/cases.py does that), so analysis and the workflow may use 
 from __future__ import annotations
 
 import copy
-import functools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -113,8 +112,7 @@ def _checked(name: str, spec: dict, cases: dict) -> Sweep:
                  float(first["density_ratio"]))
 
 
-@functools.lru_cache(maxsize=None)
-def _sweeps(path: str, mtime_ns: int) -> tuple[Sweep, ...]:
+def _read_sweeps(path: Path) -> tuple[Sweep, ...]:
     data = validated_file(Path(path), "cases.schema.yaml")
     cases = load_cases(Path(path))
     found = tuple(_checked(n, s, cases) for n, s in data.get("sweeps", {}).items())
@@ -128,9 +126,10 @@ def _sweeps(path: str, mtime_ns: int) -> tuple[Sweep, ...]:
 def load_sweeps(path: Path = CASES) -> dict[str, Sweep]:
     """Every sweep by name, its members checked: each a case, agreeing in every setting but the
     varied one (after defaults and `same_as`), listed in increasing order of it; one Shields sweep
-    per (Re, density ratio)."""
-    p = Path(path).resolve()
-    return {s.name: s for s in _sweeps(str(p), p.stat().st_mtime_ns)}
+    per (Re, density ratio). Read and checked once per content of the file, as the cases are (a
+    modification time would let a quick rewrite of the same size pass for the old file); the
+    sweeps are frozen, the dict the caller's own."""
+    return {s.name: s for s in per_content(_read_sweeps, path)}
 
 
 def shields_sweeps(path: Path = CASES) -> dict[tuple[float, float], Sweep]:
