@@ -1,10 +1,12 @@
-"""Where the project's configuration lives (config/ at the repository root)."""
+"""The project's configuration files, by name, in the folder solver.config_root finds (config/ in a
+checkout, the shipped copy in a wheel, or $DERKSEN_CONFIG)."""
 from __future__ import annotations
 
-from pathlib import Path
+from ..config_root import CONFIG_DIR, REPO
 
-REPO = Path(__file__).resolve().parents[2]
-CONFIG_DIR = REPO / "config"
+__all__ = ["REPO", "CONFIG_DIR", "SCHEMA_DIR", "SCENES_DIR", "SCENE_SCHEMA", "CASES", "PROFILES", "LADDER",
+           "BED_DEFAULTS", "CALIBRATION_TABLE"]
+
 SCHEMA_DIR = CONFIG_DIR / "schema"
 SCENES_DIR = CONFIG_DIR / "scenes"
 SCENE_SCHEMA = SCHEMA_DIR / "scene.schema.yaml"

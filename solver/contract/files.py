@@ -16,8 +16,7 @@ import numpy as np
 import xarray as xr
 
 from .. import __version__
-
-REPO = Path(__file__).resolve().parents[2]
+from ..config_root import REPO
 
 
 def git_revision() -> str:

@@ -4,13 +4,14 @@ and `require` check a dataset against it."""
 from __future__ import annotations
 
 import functools
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 import yaml
 
-CONTRACT = Path(__file__).resolve().parents[2] / "config" / "schema" / "dataset.contract.yaml"
+from ..config_root import CONFIG_DIR
+
+CONTRACT = CONFIG_DIR / "schema" / "dataset.contract.yaml"
 
 
 @functools.lru_cache(maxsize=None)

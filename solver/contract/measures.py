@@ -21,12 +21,12 @@ from __future__ import annotations
 import copy
 import functools
 import math
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 import yaml
 
+from ..config_root import CONFIG_DIR
 from . import stationarity as st
 
 
@@ -127,7 +127,7 @@ def flux_series(ds: xr.Dataset, gamma0: float) -> np.ndarray:
     return ds.solids_flux.values.sum(axis=1) * dz / (gamma0 * a * a)
 
 
-SCENE_SCHEMA = Path(__file__).resolve().parents[2] / "config" / "schema" / "scene.schema.yaml"
+SCENE_SCHEMA = CONFIG_DIR / "schema" / "scene.schema.yaml"
 
 
 def developed_limits(ds: xr.Dataset) -> dict:
