@@ -47,9 +47,9 @@ from .scene import load_scene
 
 BENCH_PROFILE = "paper"  # the bench measures the paper's settings
 RUNGS = ("quick", "paper")  # the rungs whose coupled step of case B the bench takes apart
-# the immersed boundary's point-by-point kernels (the cuda backend's forcing), timed beside the
-# CPU's block kernels (the backend methods named ibm_*)
-IBM_KERNELS = ("surface_state", "support_weights", "bucket_by_plane", "clear_marked", "mark_supports",
+# the reference forcing's point-by-point operations (a backend's `points`: protocol.PointKernels),
+# timed one by one when a run forces by them (a backend's own step is timed by its KERNELS)
+IBM_KERNELS = ("surface_state", "support_weights", "plane_order", "clear_marked", "mark_supports",
                "velocity_at_marked", "spread", "interpolate", "correction", "sphere_totals", "row_scale", "residual")
 
 
@@ -300,8 +300,8 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
         obj = st.ibm.step
         names = list(obj.KERNELS)
     else:
-        obj = B
-        names = [n for n in IBM_KERNELS if callable(getattr(B, n, None))]
+        obj = B.points
+        names = [n for n in IBM_KERNELS if callable(getattr(obj, n, None))]
     undo = _timed_calls(obj, names, kernels, B.synchronize)
     try:
         st.timed(steps)

@@ -64,6 +64,7 @@ and torque come back in one. The point-by-point kernels are its reference (`bloc
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -107,30 +108,13 @@ class SphereBoundary:
             self.B = B
             self._n = self._grid = None
             self.normals_d = B.to_device(self.normals)
-            # no scalar fields to interpolate beside the velocity
-            self._none = B.zeros((0, 1, 1, 1))
-            self._none_out = B.zeros((0, 0))
-        N = n_spheres * len(self.normals)
         if self._n != n_spheres:
-            self.X = B.empty((N, 3))
-            self.Us = B.empty((N, 3))
-            self.Ustar = B.empty((N, 3))
-            self.Uf = B.empty((N, 3))
-            self.FL = B.empty((N, 3))
-            self.dF = B.empty((N, 3))
-            self.i0 = B.empty((N, 3), dtype=np.int64)
-            self.wts = B.empty((N, 3, self.m))
-            self.order = B.empty(N, dtype=np.int64)
-            # plain forcing scales every point by 1; row-sum scaling fills this each step
-            self.scale = B.to_device(np.ones(N))
-            self.rows = B.empty((N, 1 if self.forcing.scaled else 0))
+            self.work = _Work.make(B, n_spheres * len(self.normals), self.m, self.forcing.scaled)
             self.F_d = B.empty((n_spheres, 3))
             self.T_d = B.empty((n_spheres, 3))
             self._n = n_spheres
         grid = (fluid.nz, fluid.ny, fluid.nx, fluid.z_periodic)
         if self._grid != grid:
-            nb = fluid.nz if fluid.z_periodic else fluid.nz + self.m - 1
-            self.starts = B.empty(nb + 1, dtype=np.int64)
             self.mask = B.zeros((fluid.nz, fluid.ny, fluid.nx), dtype=np.uint8)
             self.ustar = B.zeros((3, fluid.nz, fluid.ny, fluid.nx))
             # the spread point volumes, only where the scaling needs them
@@ -148,51 +132,43 @@ class SphereBoundary:
         kernel and iterations, on the CPU whatever the run's backend (a property of the forcing,
         not of where it runs)."""
         B = get_backend("cpu")
+        P = B.points
         n = int(math.ceil(2 * self.a_g + 2 * self.m + 4))
-        N = len(self.normals)
         x = np.full((1, 3), n / 2.0 + 0.237)  # off the lattice symmetry points
-        X = np.empty((N, 3))
-        Us = np.empty((N, 3))
-        i0 = np.empty((N, 3), dtype=np.int64)
-        wts = np.empty((N, 3, self.m))
-        order = np.empty(N, dtype=np.int64)
-        starts = np.empty(n + 1, dtype=np.int64)
-        none, none_out = np.zeros((0, 1, 1, 1)), np.zeros((0, 0))
         out = []
         for v, w in (((1.0, 0.0, 0.0), (0.0, 0.0, 0.0)), ((0.0, 0.0, 0.0), (0.0, 1.0, 0.0))):
-            B.surface_state(x, np.array([v]), np.array([w]), self.normals, self.a_g, X, Us)
-            B.support_weights(X, self.kind, i0, wts)
-            B.bucket_by_plane(i0, self.m, n, True, order, starts)
+            k = _Work.make(B, len(self.normals), self.m, self.forcing.scaled)
+            k.Ustar[...] = 0.0  # the fluid at rest
+            P.surface_state(x, np.array([v]), np.array([w]), self.normals, self.a_g, k.X, k.Us)
+            P.support_weights(k.X, self.kind, k.i0, k.wts)
+            planes = P.plane_order(k.i0, self.m, n, True)
             field = np.zeros((3, n, n, n))
-            FL = np.empty((N, 3))
-            scale = np.ones(N)
             if self.forcing.scaled:
-                aux, rows = np.zeros((1, n, n, n)), np.empty((N, 1))
-                B.spread(FL, self.dV, i0, wts, True, order, starts, aux)
-                B.interpolate(field, aux, i0, wts, True, np.empty((N, 3)), rows)
-                B.row_scale(self.fraction, rows, scale)
-            self._iterate(B, Us, np.zeros((N, 3)), np.empty((N, 3)), FL, np.empty((N, 3)), i0, wts, True, order,
-                          starts, field, rho, False, scale, none, none_out)
+                aux = np.zeros((1, n, n, n))
+                P.spread(k.FL, self.dV, k.i0, k.wts, True, planes, aux)
+                P.interpolate(field, aux, k.i0, k.wts, True, np.empty_like(k.X), k.rows)
+                P.row_scale(self.fraction, k.rows, k.scale)
+            self._iterate(B, k, planes, True, field, rho, False)
             F = np.empty((1, 3))
             T = np.empty((1, 3))
-            B.sphere_totals(FL, self.dV, self.normals, self.a_g, F, T)
+            P.sphere_totals(k.FL, self.dV, self.normals, self.a_g, F, T)
             out.append(-F[0, 0] if v[0] else -T[0, 1])
         return out[0], out[1]
 
-    def _iterate(self, B, Us, Ustar, Uf, FL, dF, i0, wts, zp, order, starts, field, rho, interpolate_last, scale,
-                 none, none_out):
-        """The direct-forcing iterations (Luo et al. 2007): FL accumulates the point forces,
-        field the spread force; Uf ends as the interpolated field after the last spread when
-        interpolate_last (for the residual), after the one before otherwise. Each correction
-        is scaled by the point's s_L (module docstring)."""
-        B.copy_into(FL, 0.0)
-        B.copy_into(Uf, 0.0)
+    def _iterate(self, B, k, planes, zp, field, rho, interpolate_last):
+        """The direct-forcing iterations (Luo et al. 2007) on the work k: k.FL accumulates the
+        point forces, field the spread force; k.Uf ends as the interpolated field after the last
+        spread when interpolate_last (for the residual), after the one before otherwise. Each
+        correction is scaled by the point's s_L (module docstring)."""
+        P = B.points
+        B.copy_into(k.FL, 0.0)
+        B.copy_into(k.Uf, 0.0)
         for it in range(self.iterations):
-            B.correction(Us, Ustar, Uf, 0.5 / rho, 2.0 * rho, scale, FL, dF)
-            B.spread(dF, self.dV, i0, wts, zp, order, starts, field)
+            P.correction(k.Us, k.Ustar, k.Uf, 0.5 / rho, 2.0 * rho, k.scale, k.FL, k.dF)
+            P.spread(k.dF, self.dV, k.i0, k.wts, zp, planes, field)
             if it < self.iterations - 1 or interpolate_last:
                 # u = u* + f / (2 rho): the correction needs the spread field only
-                B.interpolate(field, none, i0, wts, zp, Uf, none_out)
+                P.interpolate(field, k.none, k.i0, k.wts, zp, k.Uf, k.none_out)
 
     def force(self, fluid, x, v, w, rho=1.0, residual=True):
         """Fill fluid.field with the boundary force for the next stream-collide; return the
@@ -205,27 +181,27 @@ class SphereBoundary:
             return self._force_by_backend(fluid, x, v, w, rho, residual)
         self.backend_step = False
         self._allocate(len(x), fluid)
-        B = self.B
+        B, k = self.B, self.work
+        P = B.points
         x, v, w = B.to_device(x), B.to_device(v), B.to_device(w)
         zp = fluid.z_periodic
-        B.surface_state(x, v, w, self.normals_d, self.a_g, self.X, self.Us)
-        B.support_weights(self.X, self.kind, self.i0, self.wts)
-        B.bucket_by_plane(self.i0, self.m, fluid.nz, zp, self.order, self.starts)
+        P.surface_state(x, v, w, self.normals_d, self.a_g, k.X, k.Us)
+        P.support_weights(k.X, self.kind, k.i0, k.wts)
+        planes = P.plane_order(k.i0, self.m, fluid.nz, zp)
         # the previous step's force has been applied by the stream-collide: clear it where it
         # was spread, then mark this step's supports and compute u* there
-        B.clear_marked(self.mask, fluid.field, self.aux)
-        B.mark_supports(self.i0, self.m, zp, self.mask)
-        B.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar)
+        P.clear_marked(self.mask, fluid.field, self.aux)
+        P.mark_supports(k.i0, self.m, zp, self.mask)
+        P.velocity_at_marked(fluid.h, self.mask, zp, fluid.uwall, fluid.g, self.ustar)
         if self.forcing.scaled:
             # the point volumes spread and interpolated back: the row sums of the forcing
-            B.spread(self.FL, self.dV, self.i0, self.wts, zp, self.order, self.starts, self.aux)
-        B.interpolate(self.ustar, self.aux, self.i0, self.wts, zp, self.Ustar, self.rows)
+            P.spread(k.FL, self.dV, k.i0, k.wts, zp, planes, self.aux)
+        P.interpolate(self.ustar, self.aux, k.i0, k.wts, zp, k.Ustar, k.rows)
         if self.forcing.scaled:
-            B.row_scale(self.fraction, self.rows, self.scale)
-        self._iterate(B, self.Us, self.Ustar, self.Uf, self.FL, self.dF, self.i0, self.wts, zp, self.order,
-                      self.starts, fluid.field, rho, residual, self.scale, self._none, self._none_out)
-        res = B.residual(self.Us, self.Ustar, self.Uf, 0.5 / rho) if residual else None
-        B.sphere_totals(self.FL, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d)
+            P.row_scale(self.fraction, k.rows, k.scale)
+        self._iterate(B, k, planes, zp, fluid.field, rho, residual)
+        res = P.residual(k.Us, k.Ustar, k.Uf, 0.5 / rho) if residual else None
+        P.sphere_totals(k.FL, self.dV, self.normals_d, self.a_g, self.F_d, self.T_d)
         return np.array(B.to_host(self.F_d)), np.array(B.to_host(self.T_d)), res
 
     def _force_by_backend(self, fluid, x, v, w, rho, residual):
@@ -239,3 +215,30 @@ class SphereBoundary:
             self.B = self._n = self._grid = None
         self.backend_step = True
         return self.step.force(fluid, np.asarray(x), np.asarray(v), np.asarray(w), rho, residual)
+
+
+@dataclass
+class _Work:
+    """The point-by-point forcing's arrays for N points (the reference's; a backend's forcing
+    step owns its own): positions, surface velocities, interpolated u* and forced velocity,
+    accumulated and last point forces, supports and weights, the row-sum scale (ones for plain
+    forcing) and row sums, and the empty scalar fields of an interpolation without them."""
+    X: object
+    Us: object
+    Ustar: object
+    Uf: object
+    FL: object
+    dF: object
+    i0: object
+    wts: object
+    scale: object
+    rows: object
+    none: object
+    none_out: object
+
+    @classmethod
+    def make(cls, B, N: int, m: int, scaled: bool) -> "_Work":
+        vec = lambda: B.empty((N, 3))  # noqa: E731
+        return cls(X=vec(), Us=vec(), Ustar=vec(), Uf=vec(), FL=vec(), dF=vec(),
+                   i0=B.empty((N, 3), dtype=np.int64), wts=B.empty((N, 3, m)), scale=B.to_device(np.ones(N)),
+                   rows=B.empty((N, 1 if scaled else 0)), none=B.zeros((0, 1, 1, 1)), none_out=B.zeros((0, 0)))

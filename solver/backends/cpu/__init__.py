@@ -1,7 +1,8 @@
 """The CPU backend: numba kernels on host arrays, in parallel over the machine's cores
 (codegen.py: the stream-collide, emitted from the cell of ../kernels/trt.py; fluid.py: its row
 gather, moments, equilibrium; forcing.py and ibm_blocks.py: the immersed boundary's step on
-per-sphere blocks, the runs' forcing; ibm.py: the point-by-point forcing, its reference;
+per-sphere blocks, the runs' forcing; ibm.py and points.py: the point-by-point
+forcing's kernels and the operations its reference calls;
 reduce.py: stability, mass, residual; memory.py: the bench's STREAM copies).
 solver/backends/cuda/ holds the same files for a GPU."""
 from __future__ import annotations
@@ -10,10 +11,10 @@ import numba
 import numpy as np
 
 from . import fluid as F
-from . import ibm as K
 from . import memory, reduce
 from .codegen import stream_collide_kernel
 from .forcing import BlockForcing
+from .points import CpuPoints
 
 
 class CpuBackend:
@@ -23,6 +24,7 @@ class CpuBackend:
 
     name = "cpu"
     memory = memory
+    points = CpuPoints()  # the reference forcing's point-by-point kernels (points.py)
 
     # ---------------------------------------------------------------- arrays
     def empty(self, shape, dtype=np.float64):
@@ -61,44 +63,6 @@ class CpuBackend:
 
     def total(self, h) -> float:
         return reduce.total(h)
-
-    # ---------------------------------------------------------------- immersed boundary
-    def surface_state(self, xc, vc, wc, normals, radius, X, Us):
-        K.surface_state(xc, vc, wc, normals, radius, X, Us)
-
-    def support_weights(self, X, kind, i0, wts):
-        K.support_weights(X, kind, i0, wts)
-
-    def bucket_by_plane(self, i0, m, nz, z_periodic, order, starts):
-        K.bucket_by_plane(i0, m, nz, z_periodic, order, starts)
-
-    def clear_marked(self, mask, field, aux):
-        K.clear_marked(mask, field, aux, numba.get_num_threads())
-
-    def mark_supports(self, i0, m, z_periodic, mask):
-        K.mark_supports(i0, m, z_periodic, mask)
-
-    def velocity_at_marked(self, h, mask, z_periodic, uwall, g, u_out):
-        K.velocity_at_marked(h, mask, z_periodic, uwall, g, u_out, numba.get_num_threads())
-
-    def spread(self, F, dV, i0, wts, z_periodic, order, starts, field):
-        K.spread(F, dV, i0, wts, z_periodic, order, starts, field, numba.get_num_threads())
-
-    def interpolate(self, u, aux, i0, wts, z_periodic, out, out_aux):
-        K.interpolate(u, aux, i0, wts, z_periodic, out, out_aux)
-
-    def correction(self, Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF):
-        K.correction(Us, Ustar, Uf, half_inv_rho, two_rho, scale, FL, dF)
-
-    def sphere_totals(self, FL, dV, normals, radius, F, T):
-        K.sphere_totals(FL, dV, normals, radius, F, T)
-
-    def row_scale(self, fraction, rows, scale):
-        """s_L = fraction / (M 1)_L (solver/ibm.py, 'Row-sum scaling')."""
-        np.divide(fraction, rows[:, 0], out=scale)
-
-    def residual(self, Us, Ustar, Uf, half_inv_rho) -> float:
-        return reduce.residual(Us, Ustar, Uf, half_inv_rho)
 
     # ---------------------------------------------------------------- the forcing step, on blocks
     def sphere_forcing(self, boundary, n_spheres, fluid):

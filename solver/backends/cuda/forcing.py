@@ -28,19 +28,15 @@ from ..kernels import ibm as B
 from .device import body
 from .fluid import cell
 from .ibm import clear_node, interpolate, mark_point, spread, ustar_node
+from .launch import TPB, blocks, walls_and_force
 from .reduce import residual as host_residual
 
-TPB = 128  # threads per block of the point and node kernels
 SPHERE_TPB = 128  # threads per sphere in correct_spheres (a power of two: the tree reduction)
 
 surface_point = body(B.surface_point)
 support_point = body(B.support_point)
 correct_at = body(B.correct_at)
 point_moment = body(B.point_moment)
-
-
-def _blocks(n: int) -> int:
-    return max(1, (int(n) + TPB - 1) // TPB)
 
 
 @cuda.jit
@@ -151,11 +147,11 @@ class DeviceForcing:
         self.FT = dev((n_spheres, 6))
         self.stream = cuda.stream()
         st = self.stream
-        self.points_and_marks = points_and_marks[_blocks(N), TPB, st]
-        self.clear_and_ustar = clear_and_ustar[_blocks(np.prod(shape)), TPB, st]
-        self.spread = spread[_blocks(N), TPB, st]
+        self.points_and_marks = points_and_marks[blocks(N), TPB, st]
+        self.clear_and_ustar = clear_and_ustar[blocks(np.prod(shape)), TPB, st]
+        self.spread = spread[blocks(N), TPB, st]
         self.correct_spheres = correct_spheres[n_spheres, SPHERE_TPB, st]
-        self.interpolate = interpolate[_blocks(N), TPB, st]
+        self.interpolate = interpolate[blocks(N), TPB, st]
         self.turn = 0
         fluid.backend.copy_into(fluid.field, 0.0)  # what an earlier forcing spread is not in the masks
 
@@ -171,9 +167,8 @@ class DeviceForcing:
         self.turn = 1 - self.turn
         self.points_and_marks(self.state, self.normals, float(bd.a_g), int(bd.kind), zp, self.X, self.Us, self.i0, self.wts,
                       cur)
-        uw, g = fluid.uwall, fluid.g
-        self.clear_and_ustar(fluid.h, prev, cur, fluid.field, self.aux, zp, float(uw[0, 0]), float(uw[0, 1]),
-                     float(uw[1, 0]), float(uw[1, 1]), float(g[0]), float(g[1]), float(g[2]), self.ustar)
+        self.clear_and_ustar(fluid.h, prev, cur, fluid.field, self.aux, zp, *walls_and_force(fluid.uwall, fluid.g),
+                             self.ustar)
         if bd.forcing.scaled:
             self.spread(self.FL, float(bd.dV), self.i0, self.wts, zp, self.aux)
         for it in range(bd.iterations):

@@ -1,17 +1,21 @@
 """Both backends are the Backend of solver/backends/protocol.py: every operation the models call,
 with the Protocol's parameter names (a backend that drops one, renames a parameter or hides it
-behind *args fails here), and each one's forcing step a SphereForcing."""
+behind *args fails here), their reference's point operations PointKernels, and each one's
+forcing step a SphereForcing."""
 import inspect
 
 import pytest
 
 from solver.backends.cpu import CpuBackend
 from solver.backends.cpu.forcing import BlockForcing
+from solver.backends.cpu.points import CpuPoints
 from solver.backends.cuda import CudaBackend
 from solver.backends.cuda.forcing import DeviceForcing
-from solver.backends.protocol import Backend, SphereForcing
+from solver.backends.cuda.points import CudaPoints
+from solver.backends.protocol import Backend, PointKernels, SphereForcing
 
 OPERATIONS = [n for n, v in vars(Backend).items() if callable(v) and not n.startswith("_")]
+POINT_OPERATIONS = [n for n, v in vars(PointKernels).items() if callable(v) and not n.startswith("_")]
 
 
 def _params(fn):
@@ -19,8 +23,11 @@ def _params(fn):
 
 
 def test_the_protocol_names_the_models_operations():
-    assert {"stream_collide", "sphere_forcing", "stability", "residual", "interpolate"} <= set(OPERATIONS)
-    assert len(OPERATIONS) >= 25
+    # coarse: a backend answers for the fluid step, the forcing step and the reductions; the
+    # reference's one-operation-at-a-time kernels are its `points`, apart
+    assert {"stream_collide", "moments", "sphere_forcing", "stability", "total"} <= set(OPERATIONS)
+    assert not set(OPERATIONS) & set(POINT_OPERATIONS)
+    assert {"spread", "interpolate", "plane_order", "residual"} <= set(POINT_OPERATIONS)
 
 
 @pytest.mark.parametrize("cls", [CpuBackend, CudaBackend], ids=["cpu", "cuda"])
@@ -39,3 +46,12 @@ def test_a_forcing_step_is_a_sphere_forcing(cls):
     for k in cls.KERNELS:
         assert callable(getattr(cls, k, None)) or f"self.{k} = " in made, f"{cls.__name__}.{k}"
     assert cls.KERNELS and len(set(cls.KERNELS)) == len(cls.KERNELS)
+
+
+@pytest.mark.parametrize("backend, cls", [(CpuBackend, CpuPoints), (CudaBackend, CudaPoints)], ids=["cpu", "cuda"])
+def test_a_backends_points_are_the_point_kernels_with_their_signatures(backend, cls):
+    assert isinstance(backend.points, cls) and isinstance(backend.points, PointKernels)
+    for name in POINT_OPERATIONS:
+        fn = getattr(cls, name, None)
+        assert callable(fn), f"{cls.__name__} lacks {name}"
+        assert _params(fn) == _params(getattr(PointKernels, name)), f"{cls.__name__}.{name}"
