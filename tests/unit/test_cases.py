@@ -101,19 +101,10 @@ def test_lengths_of_another_profile_keep_its_run_in_both_time_scales():
         case_scene("B", "paper", "bed.nc", 9.0, lengths_of="fast")
 
 
-def test_the_catalogue_is_validated_once_per_content_and_handed_out_as_copies(tmp_path, monkeypatch):
+def test_the_catalogue_is_validated_once_per_content_and_handed_out_as_copies(counted_catalogue):
     # a `case` run used to validate cases.yaml twice (its refusals, then the scene); the read is
     # now made once per content of the file, and what a caller changes stays its own
-    import shutil
-
-    from solver.config import catalogue
-    from solver.config.paths import CASES
-
-    calls = []
-    real = catalogue.validated_file
-    monkeypatch.setattr(catalogue, "validated_file", lambda p, s: calls.append(p) or real(p, s))
-    f = tmp_path / "cases.yaml"
-    shutil.copy(CASES, f)
+    f, calls = counted_catalogue
     first = load_cases(f)
     first["B"]["theta"] = 99.0
     second = load_cases(f)

@@ -55,19 +55,12 @@ def test_a_wrong_sweep_is_refused_by_name(tmp_path, sweep, extra, says):
         load_sweeps(f)
 
 
-def test_the_sweeps_are_read_again_when_the_file_changes_at_the_same_size_and_time(tmp_path, monkeypatch):
+def test_the_sweeps_are_read_again_when_the_file_changes_at_the_same_size_and_time(counted_catalogue):
     # load_sweeps was cached by (path, mtime_ns): a rewrite of the same size inside the clock's
     # granularity kept the old sweeps; it is now keyed by the file's bytes, as the cases are
     import os
-    import shutil
 
-    from solver.config import catalogue
-
-    calls = []
-    real = catalogue.validated_file
-    monkeypatch.setattr(catalogue, "validated_file", lambda p, s: calls.append(p) or real(p, s))
-    f = tmp_path / "cases.yaml"
-    shutil.copy(CASES, f)
+    f, calls = counted_catalogue
     stamp = os.stat(f).st_mtime_ns
     first = load_sweeps(f)
     assert first["shields_Re0p12_rr4"].figure == 14
