@@ -289,7 +289,7 @@ def cmd_ladder(args) -> int:
 
 def cmd_stability(args) -> int:
     from .contract.files import write_csv, write_text
-    from .config.yamlio import dump_yaml
+    from .yamlio import dump_yaml
     from .envelope import ENVELOPE, derive, read_rows
     from .stability.map import format_rows, load_settings, run_map
 

@@ -20,7 +20,7 @@ from .config.frozen import Section, thaw
 from .config.overrides import apply_overrides
 from .config.paths import SCENES_DIR
 from .config.schema import validate_structure
-from .config.yamlio import YAMLError, dump_yaml, read_yaml_file
+from .yamlio import YAMLError, dump_yaml, read_yaml_file
 from .errors import SceneError
 from .lattice import BYTES_PER_CELL
 from .backends.probe import problem as backend_problem

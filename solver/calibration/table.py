@@ -13,7 +13,7 @@ import numpy as np
 from ..config.paths import CALIBRATION_TABLE
 from ..config.settings import Forcing
 from ..config.schema import validated_file
-from ..config.yamlio import dump_yaml
+from ..yamlio import dump_yaml
 from ..contract.files import write_text
 from ..errors import SceneError
 

@@ -5,7 +5,7 @@ import copy
 from typing import Any
 
 from ..errors import SceneError
-from .yamlio import YAMLError, read_yaml
+from ..yamlio import YAMLError, read_yaml
 
 
 def parse_override(text: str) -> tuple[str, Any]:

@@ -18,7 +18,7 @@ from referencing import Registry, Resource
 from ..errors import SceneError
 from .frozen import thaw
 from .paths import SCENE_SCHEMA, SCHEMA_DIR
-from .yamlio import read_yaml_file
+from ..yamlio import read_yaml_file
 
 
 @functools.lru_cache(maxsize=None)

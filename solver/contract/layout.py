@@ -7,9 +7,9 @@ import functools
 
 import numpy as np
 import xarray as xr
-import yaml
 
 from ..config_root import CONFIG_DIR
+from ..yamlio import read_yaml_file
 
 CONTRACT = CONFIG_DIR / "schema" / "dataset.contract.yaml"
 
@@ -17,7 +17,7 @@ CONTRACT = CONFIG_DIR / "schema" / "dataset.contract.yaml"
 @functools.lru_cache(maxsize=None)
 def contract(kind: str = "run") -> dict:
     """The contract of one kind of dataset ('run' or 'bed'): coordinates, variables, attributes."""
-    return yaml.safe_load(CONTRACT.read_text())["datasets"][kind]
+    return read_yaml_file(CONTRACT)["datasets"][kind]
 
 
 def _spec(name: str, kind: str) -> dict:

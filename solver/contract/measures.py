@@ -27,6 +27,7 @@ import xarray as xr
 import yaml
 
 from ..config_root import CONFIG_DIR
+from ..yamlio import read_yaml_file
 from . import stationarity as st
 
 
@@ -133,7 +134,7 @@ SCENE_SCHEMA = CONFIG_DIR / "schema" / "scene.schema.yaml"
 def developed_limits(ds: xr.Dataset) -> dict:
     """The limits of the development criterion: the scene's diagnostics.developed, with the scene
     schema's defaults for keys a dataset made before they existed does not hold."""
-    props = yaml.safe_load(SCENE_SCHEMA.read_text())["properties"]["diagnostics"]["properties"]["developed"]
+    props = read_yaml_file(SCENE_SCHEMA)["properties"]["diagnostics"]["properties"]["developed"]
     return {**{k: v["default"] for k, v in props["properties"].items()},
             **scene_of(ds)["diagnostics"].get("developed", {})}
 

@@ -29,7 +29,7 @@ from tqdm.auto import tqdm
 from ..config.overrides import apply_overrides
 from ..config.paths import BED_DEFAULTS
 from ..config.schema import load_schema, validate_structure
-from ..config.yamlio import dump_yaml, read_yaml_file
+from ..yamlio import dump_yaml, read_yaml_file
 from ..contract.files import provenance
 from ..contract.layout import variable
 from ..contract.measures import top_heights

@@ -12,7 +12,7 @@ import pytest
 from solver import envelope
 from solver.cases import case_scene, load_cases, load_profiles
 from solver.config.schema import default_of, validate_structure
-from solver.config.yamlio import read_yaml_file
+from solver.yamlio import read_yaml_file
 from solver.errors import SceneError
 from solver.scene import expected_speed, load_scene, scene_warnings
 from solver.stability.map import load_settings

@@ -7,7 +7,7 @@ from solver.config import enums
 from solver.config.paths import CASES
 from solver.config.schema import default_of, load_schema, section_defaults, subschema, validated_file
 from solver.config.settings import Forcing
-from solver.config.yamlio import read_yaml_file
+from solver.yamlio import read_yaml_file
 from solver.errors import SceneError
 
 

@@ -1,4 +1,5 @@
-"""Reading and writing YAML the way every config file of the project is read."""
+"""Reading and writing YAML the way every config file of the project is read (a bottom module:
+the config readers and the dataset contract both use it)."""
 from __future__ import annotations
 
 import re
