@@ -24,7 +24,6 @@ class CpuBackend:
 
     name = "cpu"
     memory = memory
-    points = CpuPoints()  # the reference forcing's point-by-point kernels (points.py)
 
     # ---------------------------------------------------------------- arrays
     def empty(self, shape, dtype=np.float64):
@@ -65,6 +64,9 @@ class CpuBackend:
         return reduce.total(h)
 
     # ---------------------------------------------------------------- the forcing step, on blocks
+    # the reference forcing's operations, one over all points at a time (points.py)
+    points = CpuPoints()
+
     def sphere_forcing(self, boundary, n_spheres, fluid):
         """The forcing of `boundary` (solver.ibm.SphereBoundary) for n_spheres on fluid's grid,
         with its own work arrays, on per-sphere blocks (forcing.py); its .force() is the boundary's."""

@@ -28,7 +28,6 @@ class CudaBackend:
 
     name = "cuda"
     memory = memory
-    points = CudaPoints()  # the reference forcing's point-by-point launches (points.py)
 
     # ---------------------------------------------------------------- arrays
     def empty(self, shape, dtype=np.float64):
@@ -86,6 +85,9 @@ class CudaBackend:
         return reduce.total(h)
 
     # ---------------------------------------------------------------- the forcing step, shaped for the device
+    # the reference forcing's operations, one over all points at a time (points.py)
+    points = CudaPoints()
+
     def sphere_forcing(self, boundary, n_spheres, fluid):
         """The forcing of `boundary` (solver.ibm.SphereBoundary) for n_spheres on fluid's grid,
         with its own work arrays and launches (forcing.py); its .force() is the boundary's."""
