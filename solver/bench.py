@@ -31,6 +31,7 @@ import numpy as np
 import xarray as xr
 
 from .backends import get_backend
+from .backends.protocol import PointKernels
 from .cases import case_scene, get, load_profiles
 from .config.schema import default_of
 from .config.settings import Forcing
@@ -47,10 +48,9 @@ from .scene import load_scene
 
 BENCH_PROFILE = "paper"  # the bench measures the paper's settings
 RUNGS = ("quick", "paper")  # the rungs whose coupled step of case B the bench takes apart
-# the reference forcing's point-by-point operations (a backend's `points`: protocol.PointKernels),
-# timed one by one when a run forces by them (a backend's own step is timed by its KERNELS)
-IBM_KERNELS = ("surface_state", "support_weights", "plane_order", "clear_marked", "mark_supports",
-               "velocity_at_marked", "spread", "interpolate", "correction", "sphere_totals", "row_scale", "residual")
+# the reference forcing's point-by-point operations (a backend's `points`), timed one by one when
+# a run forces by them (a backend's own step is timed by its KERNELS): the protocol names them
+IBM_KERNELS = tuple(n for n, v in vars(PointKernels).items() if callable(v) and not n.startswith("_"))
 
 
 def paper_settings() -> dict:
@@ -301,7 +301,7 @@ def rung_step(bed_path, profile: str, backend: str, steps: int = 10, warmup: int
         names = list(obj.KERNELS)
     else:
         obj = B.points
-        names = [n for n in IBM_KERNELS if callable(getattr(obj, n, None))]
+        names = list(IBM_KERNELS)
     undo = _timed_calls(obj, names, kernels, B.synchronize)
     try:
         st.timed(steps)

@@ -135,10 +135,11 @@ class SphereBoundary:
         P = B.points
         n = int(math.ceil(2 * self.a_g + 2 * self.m + 4))
         x = np.full((1, 3), n / 2.0 + 0.237)  # off the lattice symmetry points
+        # one work for both motions: each fills what it reads (u* stays the fluid at rest)
+        k = _Work.make(B, len(self.normals), self.m, self.forcing.scaled)
+        k.Ustar[...] = 0.0
         out = []
         for v, w in (((1.0, 0.0, 0.0), (0.0, 0.0, 0.0)), ((0.0, 0.0, 0.0), (0.0, 1.0, 0.0))):
-            k = _Work.make(B, len(self.normals), self.m, self.forcing.scaled)
-            k.Ustar[...] = 0.0  # the fluid at rest
             P.surface_state(x, np.array([v]), np.array([w]), self.normals, self.a_g, k.X, k.Us)
             P.support_weights(k.X, self.kind, k.i0, k.wts)
             planes = P.plane_order(k.i0, self.m, n, True)

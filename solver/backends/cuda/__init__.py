@@ -1,8 +1,9 @@
 """The CUDA backend: numba-cuda kernels on an NVIDIA GPU (fluid.py, codegen.py, forcing.py, ibm.py,
 points.py, reduce.py, memory.py: the same files as solver/backends/cpu/; launch.py: how launches
-are sized). The lattice, the force field, the moments and the surface points live on the GPU; the spheres stay on the host (their update is a fraction of a
-millisecond for the paper's 286), so each step sends their centres and velocities over and brings
-the force and torque on them back, in one place (solver/ibm.py). Kernel launches return at once:
+are sized). The lattice, the force field, the moments and the surface points live on the GPU;
+the spheres stay on the host (their update is a fraction of a millisecond for the paper's 286), so
+each step sends their centres and velocities over and brings the force and torque on them back,
+in one place (solver/ibm.py). Kernel launches return at once:
 the host's particle update of step n runs while the GPU streams and collides step n (the fluid
 step needs only the force field that the forcing of step n left), and the next forcing's
 transfer waits for the GPU.
