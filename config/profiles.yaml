@@ -102,6 +102,7 @@ profiles:
     samples: 3000
     snapshots: 15
     checkpoints: 75
+    keep_final_checkpoint: true   # the paper's runs go to 200/gamma and some to 300/gamma: one run and its extension
     dtype: float64
     ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.35
@@ -123,6 +124,7 @@ profiles:
     samples: 2000
     snapshots: 10
     checkpoints: 50
+    keep_final_checkpoint: true   # the paper's runs go to 200/gamma and some to 300/gamma: one run and its extension
     dtype: float64
     ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.35

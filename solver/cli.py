@@ -131,7 +131,8 @@ def _run_and_write(scene, out, cp, budget, progress, resume_other_code, attrs) -
         return 1
     ds.attrs.update(attrs)
     write_netcdf(ds, out)
-    remove(cp)
+    if not scene["checkpoint"]["keep_final"]:
+        remove(cp)
     print(f"wrote {out} ({ds.attrs['steps_done']} steps, {float(ds['mlups']):.1f} MLUPS)")
     return 0
 

@@ -142,6 +142,14 @@ def physics_problems(scene: Mapping, info: SceneInfo, speed: tuple[float, str], 
     if cp and out and cp % out:
         problems.append(f"'checkpoint.interval' = {cp} is not a multiple of 'output.interval' = {out} (a resumed run "
                         f"would sample at other steps); allowed: a multiple of {out}")
+    if scene["checkpoint"]["keep_final"]:
+        steps = scene["run"]["steps"]
+        if not cp:
+            problems.append("'checkpoint.keep_final' = true needs 'checkpoint.interval' > 0 (the kept state is a checkpoint)")
+        elif out and steps % out:
+            problems.append(f"'checkpoint.keep_final' = true needs 'run.steps' = {steps} to be a multiple of "
+                            f"'output.interval' = {out} (an extension would sample at other steps); allowed: "
+                            f"a multiple of {out}")
     init = scene["initial"]
     if init["kind"] == "taylor_green":
         d = scene["domain"]

@@ -35,6 +35,12 @@ properties:
         samples: {type: integer, minimum: 2, description: time-series samples over the run}
         snapshots: {type: integer, minimum: 0, default: 0, description: fluid snapshots over the run}
         checkpoints: {type: integer, minimum: 0, default: 0, description: checkpoints over the run}
+        keep_final_checkpoint:
+          type: boolean
+          default: false
+          description: >
+            keep each run's state at its end (its checkpoint file beside the dataset), so that a
+            longer run of the same case extends it (the scene's checkpoint.keep_final)
         dtype: {$ref: "scene.schema.yaml#/properties/fluid/properties/dtype"}
         ibm: {$ref: "scene.schema.yaml#/properties/particles/properties/ibm"}
         mach_max: {$ref: "scene.schema.yaml#/properties/limits/properties/mach_max"}

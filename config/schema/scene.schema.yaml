@@ -353,6 +353,13 @@ properties:
         minimum: 0
         default: 0
         description: steps between checkpoints (0 for none); a multiple of output.interval
+      keep_final:
+        type: boolean
+        default: false
+        description: >
+          keep the state at the run's end in the checkpoint file (it is removed otherwise), so that
+          the same command with a larger run.steps extends the run from there instead of starting
+          again; needs checkpoint.interval > 0 and run.steps a multiple of output.interval
   limits:
     type: object
     additionalProperties: false

@@ -6,7 +6,10 @@ The run stops with InstabilityError (step and cause, plus the dataset recorded s
 as a stability check finds a non-finite or too fast cell. With a checkpoint path, the complete
 state (populations, spheres, everything recorded) is written atomically every
 checkpoint.interval steps; a run started with the same scene and path resumes from it and
-produces the same dataset, bit for bit, as an uninterrupted run.
+produces the same dataset, bit for bit, as an uninterrupted run. With checkpoint.keep_final the
+state at the run's end is written too (and the caller keeps it), so that the same scene with a
+larger run.steps extends the finished run: the paper's runs "until (at least) 200/gamma" (Sec.
+IV A), some of them to 300/gamma, are then one run and its extension.
 """
 from __future__ import annotations
 
@@ -57,6 +60,8 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
     abort = scene["limits"]["mach_abort"]
     snap = scene["diagnostics"]["snapshot_interval"]
     cp_every = scene["checkpoint"]["interval"] if checkpoint_path else 0
+    # the state at the end kept as the checkpoint: a later run with more steps extends this one
+    keep_final = bool(scene["checkpoint"].get("keep_final"))
     # the code that runs is the code loaded now: its revision (the dataset's provenance) and its
     # hash (the checkpoints') are taken before the first step, so that sources edited or committed
     # during a run stamp neither
@@ -98,7 +103,7 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
                 rec.sample()
             if snap and fl.time % snap == 0:
                 rec.snapshot()
-            if cp_every and fl.time % cp_every == 0 and fl.time < steps:
+            if cp_every and (fl.time % cp_every == 0 and fl.time < steps or fl.time == steps and keep_final):
                 ckpt.save(checkpoint_path, scene, step, rec, wall_before + time.perf_counter() - t0)
                 if deadline is not None and time.monotonic() > deadline:
                     raise TimeBudgetExhausted(fl.time, checkpoint_path)

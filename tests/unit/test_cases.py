@@ -115,3 +115,20 @@ def test_the_catalogue_is_validated_once_per_content_and_handed_out_as_copies(co
     f.unlink()  # a missing file is still refused by the reader, naming it
     with pytest.raises(FileNotFoundError, match="cases.yaml"):
         load_cases(f)
+
+
+def test_the_stationary_rungs_keep_their_final_state_for_an_extension():
+    """The paper averages "starting at t = 100/gamma until (at least) 200/gamma" (Sec. IV A), its
+    longest runs reaching 300/gamma: a steady run made to the minimum (case_set run.steps) must be
+    extendable to the profile's full length, so its scene keeps the final state, on a sampling
+    step, under a checkpoint name that the run's length does not change; the quick rung, run many
+    times over, keeps none."""
+    from solver.run.checkpoint import scene_hash
+
+    for profile in ("steady", "steady_a4"):
+        s = _scene("A", profile)
+        assert s["checkpoint"]["keep_final"] and s["checkpoint"]["interval"] > 0
+        minimum = {**s, "run": {**s["run"], "steps": s["run"]["steps"] * 2 // 3}}
+        assert scene_hash(minimum) == scene_hash(s)
+        assert s["run"]["steps"] % s["output"]["interval"] == 0
+    assert not _scene("A", "quick")["checkpoint"]["keep_final"]

@@ -120,6 +120,40 @@ def test_a_checkpoint_ends_a_run_early_or_extends_it(tmp_path):
             assert np.array_equal(resumed[name].values, full[name].values), (steps, name)
 
 
+def test_a_finished_run_that_keeps_its_final_state_is_extended_bit_for_bit(tmp_path):
+    """checkpoint.keep_final: the finished run leaves its end state as the checkpoint (the CLI
+    keeps the file), the same scene with more steps extends it into the run that had been
+    planned that long from the start, spheres and all (positions, velocities and the previous
+    velocities of the virtual-mass scheme), and the same scene again gives its own dataset."""
+    from tests.unit.test_cli import cli
+
+    sets = ["output.interval=10", "checkpoint.interval=20", "checkpoint.keep_final=true"]
+    out, cp = tmp_path / "s.nc", tmp_path / "s.nc.ckpt"
+    r = cli("run", "sphere_settling", "-o", str(out), "--no-progress", *[a for s in ["run.steps=30", *sets]
+                                                                         for a in ("--set", s)])
+    assert r.returncode == 0, r.stderr
+    assert cp.exists(), "the final state was not kept"
+    scene = lambda n: load_scene("sphere_settling", [f"run.steps={n}", *sets])  # noqa: E731
+    again = run_scene(scene(30), progress=False, checkpoint_path=cp)
+    extended = run_scene(scene(70), progress=False, checkpoint_path=cp)
+    full = run_scene(scene(70), progress=False)
+    first = run_scene(scene(30), progress=False)
+    assert int(extended.attrs["steps_done"]) == 70
+    for name in ("position", "velocity", "angular_velocity", "force", "ux_mean", "mass", "time"):
+        assert np.array_equal(extended[name].values, full[name].values), name
+        assert np.array_equal(again[name].values, first[name].values), name
+    assert not np.array_equal(extended["position"].values[-1], first["position"].values[-1])  # it moved on
+
+
+@pytest.mark.parametrize("sets, says", [
+    (["checkpoint.keep_final=true"], "'checkpoint.keep_final' = true needs 'checkpoint.interval' > 0"),
+    (["checkpoint.keep_final=true", "checkpoint.interval=100", "output.interval=100", "run.steps=250"],
+     "needs 'run.steps' = 250 to be a multiple of 'output.interval' = 100")])
+def test_a_final_state_that_no_extension_could_use_is_refused(sets, says):
+    r = cli("check", "couette", *[a for s in sets for a in ("--set", s)])
+    assert r.returncode == 2 and says in r.stderr, r.stderr
+
+
 def test_the_code_hash_is_taken_before_the_first_step(tmp_path, monkeypatch):
     """A run's checkpoints name the code it loaded: the sources' hash is taken before the first
     step, so that a source edited while a long run goes on (a new file in solver/, as happened to

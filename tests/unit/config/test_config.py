@@ -50,7 +50,7 @@ def test_scene_keys_have_their_defaults_in_the_scene_schema_only():
     schema, so they carry no default of their own for them; cases.yaml leaves the physics keys to
     the scene schema too."""
     prof = _defaults(load_schema("profiles.schema.yaml"))
-    assert prof == {"profiles.*.snapshots", "profiles.*.checkpoints",  # profile-only settings
+    assert prof == {"profiles.*.snapshots", "profiles.*.checkpoints", "profiles.*.keep_final_checkpoint",  # profile-only
                     "profiles.*.average_from_viscous", "profiles.*.window_viscous"}
     lad = _defaults(load_schema("ladder.schema.yaml"))
     assert lad == {"variants"}
