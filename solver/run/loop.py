@@ -105,7 +105,7 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
                 rec.snapshot()
             if cp_every and (fl.time % cp_every == 0 and fl.time < steps or fl.time == steps and keep_final):
                 ckpt.save(checkpoint_path, scene, step, rec, wall_before + time.perf_counter() - t0)
-                if deadline is not None and time.monotonic() > deadline:
+                if deadline is not None and fl.time < steps and time.monotonic() > deadline:
                     raise TimeBudgetExhausted(fl.time, checkpoint_path)
     except InstabilityError as exc:
         status = f"unstable at step {exc.step}: {exc.cause}"

@@ -145,6 +145,15 @@ def test_a_finished_run_that_keeps_its_final_state_is_extended_bit_for_bit(tmp_p
     assert not np.array_equal(extended["position"].values[-1], first["position"].values[-1])  # it moved on
 
 
+def test_a_run_past_its_time_budget_at_its_last_step_finishes_and_keeps_its_state(tmp_path):
+    """The time budget stops a run at a checkpoint before its end (to resume in the next job); at
+    the end itself the run is done: it writes its dataset, and its kept final state is there."""
+    scene = load_scene("couette", ["run.steps=20", "output.interval=10", "checkpoint.interval=20",
+                                   "checkpoint.keep_final=true"])
+    ds = run_scene(scene, progress=False, checkpoint_path=tmp_path / "run.ckpt", deadline=0.0)
+    assert int(ds.attrs["steps_done"]) == 20 and (tmp_path / "run.ckpt").exists()
+
+
 @pytest.mark.parametrize("sets, says", [
     (["checkpoint.keep_final=true"], "'checkpoint.keep_final' = true needs 'checkpoint.interval' > 0"),
     (["checkpoint.keep_final=true", "checkpoint.interval=100", "output.interval=100", "run.steps=250"],
