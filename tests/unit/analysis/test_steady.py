@@ -86,7 +86,7 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
         shutil.copy(p, tmp_path / p.name)
     assert set(stored_numbers(tmp_path, {"B_plus"})) == {r["case"] for r in _read(STORED / "runs.csv")} - {"B_plus"}
     c = {"theta_target": 0.42, "Re_target": 0.12, "developed": True, "P_Fz_gt_1": 0.0995, "P_Fx_gt_1": 0.393,
-         "k_star_mean": float("nan")}
+         "k_star_mean": float("nan"), "solids_flow_rate": 0.0813, "solids_flow_rate_stderr": 0.0084}
     write_numbers({"C": c}, tmp_path / NUMBERS_FILE)
     kept = stored_numbers(tmp_path, {"B_plus"})
     assert kept["C"]["P_Fz_gt_1"] == 0.0995 and kept["C"]["k_star_mean"] != kept["C"]["k_star_mean"]  # NaN back
@@ -127,4 +127,4 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
     assert "P_Fz_gt_1" in kept["C"]
     sweep = onset_intervals(with_aliases(kept))[(0.12, 4.0)]
     assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["cases"])
-    assert "S_Re0p12_rr4_th0p1" not in sweep["missing"] and "S_Re0p12_rr4_th0p2" not in sweep["missing"]
+    assert not {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} & set(sweep.get("missing", []))
