@@ -133,7 +133,7 @@ critical_theta_low:
   reason: at paper fidelity the transition must fall in the same interval of the sweep's theta values
   disagrees:
     steady:
-      "sweep Re 0.12, density ratio 4": "the Re 0.12, density ratio 4 sweep at steady (a = 3, all eight runs, 198-300/gamma0, windows from 100/gamma0) gives no onset from developed runs: 4 of 8 are not developed, A (0.10) and theta 0.15 because their beds come to rest inside the window (flux trends -0.83 +- 0.21 and -2.8 +- 0.6 of their means, limit 0.5), theta 0.64 and 0.8 because their beds still swell and their flux still rises (bed height trends 0.10 and 0.16, flux trend +0.60 +- 0.06 at 0.8). A first look from all eight, flux threshold 3.3e-3 (ours): (0.15, 0.20) against the paper's (0.10, 0.15); phi' -0.0004, 0.0004, 0.0026, 0.020, 0.046, 0.081, 0.178, 0.251 at theta 0.05-0.8; the threshold /3 gives (0.10, 0.15), x3 (0.15, 0.20); top spheres moving > 2a 0%, 0%, 2%, 34%, 50%, 91%, 100%, 100%"
+      "sweep Re 0.12, density ratio 4": &onset_steady "the Re 0.12, density ratio 4 sweep at steady (a = 3, all eight runs, 198-300/gamma0, windows from 100/gamma0) gives no onset from developed runs: 4 of 8 are not developed, A (0.10) and theta 0.15 because their beds come to rest inside the window (flux trends -0.83 +- 0.21 and -2.8 +- 0.6 of their means, limit 0.5), theta 0.64 and 0.8 because their beds still swell and their flux still rises (bed height trends 0.10 and 0.16, flux trend +0.60 +- 0.06 at 0.8). A first look from all eight, flux threshold 3.3e-3 (ours): (0.15, 0.20) against the paper's (0.10, 0.15); phi' -0.0004, 0.0004, 0.0026, 0.020, 0.046, 0.081, 0.178, 0.251 at theta 0.05-0.8; the threshold /3 gives (0.10, 0.15), x3 (0.15, 0.20); top spheres moving > 2a 0%, 0%, 2%, 34%, 50%, 91%, 100%, 100%"
   unsupported: >
     every quick sweep is mobile from its first run (theta 0.05) on: the creep flux of a bed that has
     not settled (0.009 at theta 0.05, 0.015 at 0.10, Re 0.12) is 3-5 times the mobility threshold
@@ -145,7 +145,7 @@ critical_theta_high:
   reason: as critical_theta_low
   disagrees:
     steady:
-      "sweep Re 0.12, density ratio 4": "the Re 0.12, density ratio 4 sweep at steady (a = 3, all eight runs, 198-300/gamma0, windows from 100/gamma0) gives no onset from developed runs: 4 of 8 are not developed, A (0.10) and theta 0.15 because their beds come to rest inside the window (flux trends -0.83 +- 0.21 and -2.8 +- 0.6 of their means, limit 0.5), theta 0.64 and 0.8 because their beds still swell and their flux still rises (bed height trends 0.10 and 0.16, flux trend +0.60 +- 0.06 at 0.8). A first look from all eight, flux threshold 3.3e-3 (ours): (0.15, 0.20) against the paper's (0.10, 0.15); phi' -0.0004, 0.0004, 0.0026, 0.020, 0.046, 0.081, 0.178, 0.251 at theta 0.05-0.8; the threshold /3 gives (0.10, 0.15), x3 (0.15, 0.20); top spheres moving > 2a 0%, 0%, 2%, 34%, 50%, 91%, 100%, 100%"
+      "sweep Re 0.12, density ratio 4": *onset_steady  # the same runs and reading as critical_theta_low
   unsupported: as critical_theta_low
 P_Fz_gt_1_max_theta_le_0p1:
   paper: 0.0

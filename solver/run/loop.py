@@ -61,7 +61,7 @@ def run_scene(scene: dict, progress: bool = True, checkpoint_path=None, deadline
     snap = scene["diagnostics"]["snapshot_interval"]
     cp_every = scene["checkpoint"]["interval"] if checkpoint_path else 0
     # the state at the end kept as the checkpoint: a later run with more steps extends this one
-    keep_final = bool(scene["checkpoint"].get("keep_final"))
+    keep_final = scene["checkpoint"]["keep_final"]
     # the code that runs is the code loaded now: its revision (the dataset's provenance) and its
     # hash (the checkpoints') are taken before the first step, so that sources edited or committed
     # during a run stamp neither

@@ -125,8 +125,6 @@ def test_a_finished_run_that_keeps_its_final_state_is_extended_bit_for_bit(tmp_p
     keeps the file), the same scene with more steps extends it into the run that had been
     planned that long from the start, spheres and all (positions, velocities and the previous
     velocities of the virtual-mass scheme), and the same scene again gives its own dataset."""
-    from tests.unit.test_cli import cli
-
     sets = ["output.interval=10", "checkpoint.interval=20", "checkpoint.keep_final=true"]
     out, cp = tmp_path / "s.nc", tmp_path / "s.nc.ckpt"
     r = cli("run", "sphere_settling", "-o", str(out), "--no-progress", *[a for s in ["run.steps=30", *sets]
