@@ -109,6 +109,19 @@ class Fluid:
         rho, u = self._moments()
         return self.backend.to_host(rho), self.backend.to_host(u)
 
+    def sample(self, solid=None) -> dict:
+        """What a run records of the fluid at the current time (solver/run/recorder.py), reduced by
+        the backend where the lattice lives (backends/protocol.py: Backend.sample): mass (as
+        mass()), energy, umax, mom, the plane means ux, uy, rho_z and, with a solid mask,
+        ux_interstitial."""
+        out = self.backend.sample(self.h, *self._moments(), solid)
+        out["mass"] = float(self.nx * self.ny * self.nz + out.pop("h_total"))
+        return out
+
+    def y_plane(self, j: int):
+        """(rho[:, j, :], u[:, :, j, :]) at the current time, as macroscopic() gives them, on the host."""
+        return self.backend.y_plane(*self._moments(), j)
+
     def populations(self) -> np.ndarray:
         """The stored (post-collision, f - w) populations on the host: what a checkpoint keeps."""
         return self.backend.to_host(self.h)

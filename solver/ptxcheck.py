@@ -96,9 +96,13 @@ def record(out: Path) -> dict:
         from .scene import load_scene
 
         run_scene(load_scene(SCENE, SCENE_SET), progress=False)
-        Fluid((6, 5, 7), 0.1, dtype="float32", z_periodic=True, body_force=(1e-5, 0.0, 0.0), backend="cuda").step(1)
+        f32 = Fluid((6, 5, 7), 0.1, dtype="float32", z_periodic=True, body_force=(1e-5, 0.0, 0.0), backend="cuda")
+        f32.step(1)
+        f32.sample(np.zeros((7, 5, 6), dtype=np.uint8))  # a sample of float32 populations, with a solid mask
         # the point-by-point forcing, the device step's reference, with and without row-sum scaling
         fl = Fluid((12, 10, 12), 0.1, force_field=True, backend="cuda")
+        fl.mass()  # the mass alone, as the stability probes ask for it, and the mid-plane snapshot
+        fl.y_plane(5)
         for section in ({"iterations": 2}, {"iterations": 1, "scaling": "row_sum"}):
             ib = SphereBoundary(2.6, Forcing.from_section(section), blocks=False)
             ib.force(fl, np.array([[5.3, 4.9, 3.2]]), np.array([[0.004, 0.0, 0.0]]), np.array([[0.0, 0.001, 0.0]]))

@@ -68,6 +68,15 @@ class Backend(Protocol):
     # reductions
     def stability(self, rho, u, umax) -> int: ...
     def total(self, h) -> float: ...
+    def sample(self, h, rho, u, solid) -> dict:
+        """What a run records of the fluid at one moment, reduced where the lattice lives (a GPU
+        returns kilobytes): h_total (the sum of h: the mass less the cell count), energy
+        (1/2 sum rho |u|^2), umax (the largest |u|, NaN if any is), mom (sum rho u, (3,)), and per
+        z-plane the means ux, uy, rho_z; with solid (a host uint8 [z, y, x] mask, 1 inside a
+        sphere) also ux_interstitial, the plane means of u_x over the cells where solid == 0 (NaN
+        where none). Host floats and arrays."""
+    def y_plane(self, rho, u, j) -> tuple[Any, Any]:
+        """(rho[:, j, :], u[:, :, j, :]) as host copies."""
 
     # the immersed boundary: the runs' forcing step, owning its work arrays and their layout
     def sphere_forcing(self, boundary, n_spheres: int, fluid) -> SphereForcing: ...

@@ -67,23 +67,10 @@ def _mark_solid(x, a, nz, ny, nx, mask):
                         mask[k, j, ii % nx] = 1
 
 
-@njit(cache=True)
-def _interstitial_mean(u, mask, out, count):
-    nz, ny, nx = mask.shape
-    for k in range(nz):
-        s = 0.0
-        c = 0
-        for j in range(ny):
-            for i in range(nx):
-                if mask[k, j, i] == 0:
-                    s += u[k, j, i]
-                    c += 1
-        out[k] = s / c if c > 0 else np.nan
-        count[k] = c
-
-
 class BedDiagnostics:
-    """Work arrays for the profiles of one grid; sample() returns the profiles of one moment."""
+    """Work arrays for the profiles of one grid: solid() marks the cells inside the spheres (the
+    fluid's sample takes the interstitial velocity outside them), sample() returns the solids'
+    profiles of one moment."""
 
     def __init__(self, shape, a, n_top):
         self.nx, self.ny, self.nz = shape
@@ -91,15 +78,18 @@ class BedDiagnostics:
         self.n_top = int(n_top)
         self.mask = np.zeros((self.nz, self.ny, self.nx), dtype=np.uint8)
 
-    def sample(self, u, x, v, w) -> dict:
+    def solid(self, x) -> np.ndarray:
+        """The cells whose centre lies inside a sphere (1) at centres x: the mask outside which the
+        fluid's sample takes the interstitial velocity (solver/fluid.py: Fluid.sample)."""
+        _mark_solid(x, self.a, self.nz, self.ny, self.nx, self.mask)
+        return self.mask
+
+    def sample(self, x, v, w) -> dict:
+        """The solids profiles phi, phi u_px and phi omega_y of one moment (module docstring)."""
         nz = self.nz
         phi, flux, wy = np.empty(nz), np.empty(nz), np.empty(nz)
         solids_profiles(x, v, w, self.a, nz, float(self.nx * self.ny), phi, flux, wy)
-        _mark_solid(x, self.a, nz, self.ny, self.nx, self.mask)
-        ux = np.empty(nz)
-        count = np.empty(nz, dtype=np.int64)
-        _interstitial_mean(u[0], self.mask, ux, count)
-        return {"ux_interstitial": ux, "phi": phi, "solids_flux": flux, "phi_omega_y": wy}
+        return {"phi": phi, "solids_flux": flux, "phi_omega_y": wy}
 
     def bed_height(self, x) -> float:
         return float(top_heights(x[:, 2], self.n_top).mean())

@@ -26,11 +26,10 @@ class Recorder:
 
     def sample(self):
         sp = self.step.spheres
-        rho, u = self.fl.macroscopic()
-        self._add(t=self.fl.time, mass=self.fl.mass(), energy=float(0.5 * np.sum(rho * (u * u).sum(axis=0))),
-                  umax=float(np.sqrt((u * u).sum(axis=0)).max()), ux=u[0].mean(axis=(1, 2)),
-                  uy=u[1].mean(axis=(1, 2)), rho_z=rho.mean(axis=(1, 2)),
-                  mom=(rho[None] * u).sum(axis=(1, 2, 3)))
+        solid = self.bed.solid(sp.x) if self.bed is not None else None
+        f = self.fl.sample(solid)
+        self._add(t=self.fl.time, mass=f["mass"], energy=f["energy"], umax=f["umax"], ux=f["ux"], uy=f["uy"],
+                  rho_z=f["rho_z"], mom=f["mom"])
         if sp is None:
             return
         self._add(px=sp.x.copy(), pv=sp.v.copy(), pw=sp.w.copy(), pF=self.step.F.copy(), pT=self.step.T.copy(),
@@ -38,13 +37,12 @@ class Recorder:
                   res=np.nan if self.step.residual is None else self.step.residual,
                   ncoll=self.step.n_collisions)
         if self.bed is not None:
-            prof = self.bed.sample(u, sp.x, sp.v, sp.w)
+            prof = {"ux_interstitial": f["ux_interstitial"], **self.bed.sample(sp.x, sp.v, sp.w)}
             mob = sp.free
             self._add(**prof, bed_height=self.bed.bed_height(sp.x),
                       kp=float(0.5 * (sp.v[mob] ** 2).sum(axis=1).mean()) if mob.any() else 0.0)
 
     def snapshot(self):
         """Pressure c_s^2 (rho - 1) and velocity on the mid y-plane."""
-        rho, u = self.fl.macroscopic()
-        j = self.fl.ny // 2
-        self._add(snap_t=self.fl.time, snap_p=(rho[:, j, :] - 1.0) / 3.0, snap_u=u[:, :, j, :].copy())
+        rho, u = self.fl.y_plane(self.fl.ny // 2)
+        self._add(snap_t=self.fl.time, snap_p=(rho - 1.0) / 3.0, snap_u=u)

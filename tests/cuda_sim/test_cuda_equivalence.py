@@ -52,6 +52,44 @@ def test_fluid_step_moments_and_mass_match_the_cpu(z_periodic, force):
     assert gpu.mass() == pytest.approx(cpu.mass(), rel=1e-15)
 
 
+@pytest.mark.parametrize("with_solid", [False, True])
+def test_a_sample_reduced_on_the_device_matches_the_cpu(with_solid):
+    """What a run records of the fluid (Fluid.sample: mass, energy, largest speed, momentum, plane
+    means, the interstitial mean outside a solid mask) and the mid-plane snapshot, reduced on the
+    device (cuda/reduce.py: a block per plane, a tree) against the CPU's numpy sums of the same
+    state. The sums run over 30 cells a plane and 210 in all, in another order: a few ulp of the
+    sums, 1e-13 relative; the largest speed and the plane gathered are exact copies of values
+    whose moments agree to 1e-15 (test above)."""
+    cpu, gpu = _fluids(False, "field")
+    solid = None
+    if with_solid:
+        solid = (np.random.default_rng(3).random((cpu.nz, cpu.ny, cpu.nx)) < 0.3).astype(np.uint8)
+        solid[2] = 1  # a plane without liquid: NaN on both
+    a, b = cpu.sample(solid), gpu.sample(solid)
+    assert sorted(a) == sorted(b)
+    for k in a:
+        x, y = np.asarray(a[k]), np.asarray(b[k])
+        assert x.shape == y.shape and np.array_equal(np.isnan(x), np.isnan(y)), k
+        ok = ~np.isnan(x)
+        assert np.allclose(y[ok], x[ok], rtol=1e-13, atol=1e-15 * max(1.0, np.abs(x[ok]).max(initial=0))), k
+    assert with_solid == ("ux_interstitial" in b) and (not with_solid or np.isnan(b["ux_interstitial"][2]))
+    assert b["mass"] == pytest.approx(gpu.mass(), rel=1e-15)
+    for (r0, u0), (r1, u1) in [(cpu.y_plane(2), gpu.y_plane(2))]:
+        assert r1.shape == (cpu.nz, cpu.nx) and u1.shape == (3, cpu.nz, cpu.nx)
+        assert np.abs(r1 - r0).max() < 1e-15 and np.abs(u1 - u0).max() < 1e-15
+
+
+def test_the_device_sample_lets_a_nan_through():
+    """A NaN velocity anywhere makes the sampled largest speed NaN on the device, as numpy's max
+    does on the CPU (the tree's comparisons would otherwise drop it)."""
+    _, gpu = _fluids(False, "none")
+    rho, u = gpu.macroscopic()
+    u[1, 3, 2, 4] = np.nan
+    B = gpu.backend
+    out = B.sample(gpu.h, B.to_device(rho), B.to_device(u), None)
+    assert np.isnan(out["umax"]) and np.isfinite(out["rho_z"]).all()
+
+
 def test_float32_populations_match_within_float32_round_off():
     """float32 lattices: both backends compute the emitted cell in float32, the CPU's products and
     sums contracted into fused multiply-adds: a few float32 ulp of the populations (9.3e-10 at
@@ -94,6 +132,28 @@ def test_immersed_boundary_forcing_matches_the_cpu(section):
         assert np.allclose(F1, F0, rtol=1e-12, atol=0) and np.allclose(T1, T0, rtol=1e-12, atol=0)
         assert r1 == pytest.approx(r0, rel=1e-12)
         assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
+
+
+def test_the_device_forcing_clears_what_a_sphere_left_when_it_moved():
+    """The device's forcing step scans only the planes that this step's supports or the previous
+    step's can reach (cuda/forcing.py: DeviceForcing.planes). A sphere that jumps 8 nodes down
+    between two forcings leaves its old support outside the planes of its new one; the old must
+    still be cleared, so the spread field after the second forcing equals the CPU's (1e-12
+    relative, the atomics' bound above) and is zero where only the old support was, and the top
+    of the grid, which neither reaches, is not scanned."""
+    res = []
+    for b in ("cpu", "cuda"):
+        fl = Fluid((10, 8, 28), 0.1, wall_velocity_top=(0.02, 0.0), force_field=True, backend=b)
+        ib = SphereBoundary(2.6, Forcing.from_section({"iterations": 1, "scaling": "row_sum"}), blocks=True)
+        v, w = np.array([[0.003, -0.001, 0.0]]), np.array([[0.0, 0.001, 0.0]])
+        for z in (14.3, 6.2):
+            ib.force(fl, np.array([[5.1, 4.2, z]]), v, w)
+            fl.step()
+        res.append(fl.backend.to_host(fl.field).copy())
+    f0, f1 = res
+    assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
+    assert np.abs(f1[:, 12:18]).max() == 0.0 and np.abs(f1[:, 5:8]).max() > 0.0
+    assert ib.step.planes_prev[1] < 14 and ib.step.planes(np.array([[5.1, 4.2, 6.2]]), 28, False)[1] < 27
 
 
 # two free spheres close to a fixed one and to each other, between walls: collisions and

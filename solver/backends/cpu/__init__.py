@@ -3,7 +3,7 @@
 gather, moments, equilibrium; forcing.py and ibm_blocks.py: the immersed boundary's step on
 per-sphere blocks, the runs' forcing; ibm.py and points.py: the point-by-point
 forcing's kernels and the operations its reference calls;
-reduce.py: stability, mass, residual; memory.py: the bench's STREAM copies).
+reduce.py: stability, a sample's sums, mass, residual; memory.py: the bench's STREAM copies).
 solver/backends/cuda/ holds the same files for a GPU."""
 from __future__ import annotations
 
@@ -62,6 +62,12 @@ class CpuBackend:
 
     def total(self, h) -> float:
         return reduce.total(h)
+
+    def sample(self, h, rho, u, solid) -> dict:
+        return reduce.sample(h, rho, u, solid)
+
+    def y_plane(self, rho, u, j):
+        return reduce.y_plane(rho, u, j)
 
     # ---------------------------------------------------------------- the forcing step, on blocks
     # the reference forcing's operations, one over all points at a time (points.py)

@@ -30,6 +30,9 @@ class CudaBackend:
     name = "cuda"
     memory = memory
 
+    def __init__(self):
+        self._red = reduce.Reductions()  # its device arrays are made on first use, per grid
+
     # ---------------------------------------------------------------- arrays
     def empty(self, shape, dtype=np.float64):
         return cuda.device_array(shape, dtype=dtype)
@@ -77,13 +80,18 @@ class CudaBackend:
     def equilibrium(self, rho, u, h):
         F.equilibrium[blocks(rho.size), TPB](rho, u, h)
 
+    # ---------------------------------------------------------------- reductions, on the device (reduce.py)
     def stability(self, rho, u, umax) -> int:
-        bad = cuda.to_device(np.zeros(1, dtype=np.int64))
-        reduce.stability[blocks(rho.size), TPB](rho, u, float(umax) ** 2, bad)
-        return int(bad.copy_to_host()[0])
+        return self._red.stability(rho, u, umax)
 
     def total(self, h) -> float:
-        return reduce.total(h)
+        return self._red.total(h)
+
+    def sample(self, h, rho, u, solid) -> dict:
+        return self._red.sample(h, rho, u, solid)
+
+    def y_plane(self, rho, u, j):
+        return self._red.y_plane(rho, u, j)
 
     # ---------------------------------------------------------------- the forcing step, shaped for the device
     # the reference forcing's operations, one over all points at a time (points.py)

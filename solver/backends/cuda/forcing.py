@@ -5,9 +5,11 @@ configurations made once and the sphere state crossing the bus once each way.
 1. `points_and_marks` (one thread per point): surface position and velocity, support and weights
    (the surface_state and support_weights of ibm.py), and the point's support nodes marked in this
    step's mask.
-2. `clear_and_ustar` (one thread per node): the force field and the spread volumes cleared where
-   the previous step spread (the other of two masks, cleared with them, so that it is empty when
-   its turn to be marked comes), and u* computed where this step's supports reach.
+2. `clear_and_ustar` (one thread per node of the planes that this step's supports or the previous
+   step's can reach, found from the centres on the host: not the grid above a bed): the force
+   field and the spread volumes cleared where the previous step spread (the other of two masks,
+   cleared with them, so that it is empty when its turn to be marked comes), and u* computed
+   where this step's supports reach.
 3. `spread` of the point volumes (ibm.py's, atomics), for the row sums of the scaling.
 4. `correct_spheres` (one block per sphere, its threads over its points): interpolation, row-sum
    scale and correction in one pass over each point's support (kernels/ibm.py, correct_at); on the
@@ -20,6 +22,8 @@ and torque come back packed in another. Sums differ from the CPU's by round-off 
 adds with atomics, and the sphere totals are summed in a tree (tests/cuda_sim).
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numba import cuda, float64, int64
@@ -54,12 +58,13 @@ def points_and_marks(state, normals, radius, kind, z_periodic, X, Us, i0, wts, m
 
 
 @cuda.jit
-def clear_and_ustar(h, prev, cur, field, aux, z_periodic, ubx, uby, utx, uty, gx, gy, gz, ustar):
-    """Per node: where the previous step spread (prev), field = aux = prev = 0; where this step's
-    supports reach (cur), u* (ibm.py, ustar_node)."""
+def clear_and_ustar(h, z0, z1, prev, cur, field, aux, z_periodic, ubx, uby, utx, uty, gx, gy, gz, ustar):
+    """Per node of the planes z0..z1 (those both steps' supports can reach): where the previous
+    step spread (prev), field = aux = prev = 0; where this step's supports reach (cur), u*
+    (ibm.py, ustar_node)."""
     nq, nz, ny, nx = h.shape
-    i = cuda.grid(1)
-    if i >= nx * ny * nz:
+    i = cuda.grid(1) + z0 * nx * ny
+    if i >= (z1 + 1) * nx * ny:
         return
     x, y, z = cell(i, nx, ny)
     if prev[z, y, x]:
@@ -148,12 +153,36 @@ class DeviceForcing:
         self.stream = cuda.stream()
         st = self.stream
         self.points_and_marks = points_and_marks[blocks(N), TPB, st]
-        self.clear_and_ustar = clear_and_ustar[blocks(np.prod(shape)), TPB, st]
+        self._clear_and_ustar = {}  # its launch per number of planes, each configured once
+        self.clear_and_ustar = self._clear_and_ustar_planes
+        self.plane_cells = fluid.nx * fluid.ny
+        self.planes_prev = None
         self.spread = spread[blocks(N), TPB, st]
         self.correct_spheres = correct_spheres[n_spheres, SPHERE_TPB, st]
         self.interpolate = interpolate[blocks(N), TPB, st]
         self.turn = 0
         fluid.backend.copy_into(fluid.field, 0.0)  # what an earlier forcing spread is not in the masks
+
+    def planes(self, x, nz, z_periodic):
+        """The planes z0..z1 that this step's supports or the previous step's can reach, from the
+        centres on the host: a surface point lies within a_g of its sphere's centre and its
+        support within m nodes of the point, so no node outside [min z - a_g - m, max z + a_g + m]
+        is marked now or was marked then; above a bed the grid is not scanned. All planes where
+        supports wrap through a periodic z."""
+        if z_periodic or len(x) == 0:
+            return 0, nz - 1
+        reach = self.bd.a_g + self.bd.m
+        now = (max(0, int(math.floor(float(x[:, 2].min()) - reach))), min(nz - 1, int(math.ceil(float(x[:, 2].max()) + reach))))
+        before = self.planes_prev or now
+        self.planes_prev = now
+        return min(now[0], before[0]), max(now[1], before[1])
+
+    def _clear_and_ustar_planes(self, h, z0, z1, *args):
+        """clear_and_ustar over the planes z0..z1, its launch configured once per number of planes."""
+        n = (z1 - z0 + 1) * self.plane_cells
+        if n not in self._clear_and_ustar:
+            self._clear_and_ustar[n] = clear_and_ustar[blocks(n), TPB, self.stream]
+        self._clear_and_ustar[n](h, z0, z1, *args)
 
     def force(self, fluid, x, v, w, rho, residual):
         """solver.ibm.SphereBoundary.force on the device: F, T (host arrays) and the residual."""
@@ -167,7 +196,8 @@ class DeviceForcing:
         self.turn = 1 - self.turn
         self.points_and_marks(self.state, self.normals, float(bd.a_g), int(bd.kind), zp, self.X, self.Us, self.i0, self.wts,
                       cur)
-        self.clear_and_ustar(fluid.h, prev, cur, fluid.field, self.aux, zp, *walls_and_force(fluid.uwall, fluid.g),
+        z0, z1 = self.planes(x, fluid.nz, zp)
+        self.clear_and_ustar(fluid.h, z0, z1, prev, cur, fluid.field, self.aux, zp, *walls_and_force(fluid.uwall, fluid.g),
                              self.ustar)
         if bd.forcing.scaled:
             self.spread(self.FL, float(bd.dV), self.i0, self.wts, zp, self.aux)

@@ -4,6 +4,7 @@ import math
 import numpy as np
 import pytest
 
+from solver.backends import get_backend
 from solver.run.diagnostics import BedDiagnostics, solids_profiles
 
 
@@ -34,6 +35,9 @@ def test_interstitial_mean_leaves_out_the_cells_inside_spheres():
     inside = (xc - 8.0) ** 2 + (yc - 6.0) ** 2 + (zc - 5.0) ** 2 < a * a
     u = np.zeros((3, nz, ny, nx))
     u[0] = np.where(inside, 100.0, 1.0)
-    prof = diag.sample(u, x, np.zeros((1, 3)), np.zeros((1, 3)))
+    solid = diag.solid(x)
+    np.testing.assert_array_equal(solid == 1, inside)  # the mask is exactly the cells whose centre is inside
+    rho = np.ones((nz, ny, nx))
+    prof = get_backend("cpu").sample(np.zeros((19, nz, ny, nx)), rho, u, solid)
     assert np.allclose(prof["ux_interstitial"], 1.0)
     assert diag.bed_height(x) == 5.0
