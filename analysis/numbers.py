@@ -132,20 +132,22 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
             continue
         # the sweep's grid of target theta: "between the second and third data point" (Sec. IV C)
         # names grid points; the measured theta of each run is within a few % of its target
-        pts = [(per_case[n].get("theta_target", per_case[n].get("theta")), per_case[n]["solids_flow_rate"],
-                per_case[n].get("solids_flow_rate_stderr", math.nan)) for n in names]
+        point = lambda n: (per_case[n].get("theta_target", per_case[n].get("theta")),  # noqa: E731
+                           per_case[n]["solids_flow_rate"], per_case[n].get("solids_flow_rate_stderr", math.nan))
+        undeveloped = [n for n in names if not per_case[n].get("developed", False)]
+        # the onset from stationary windows only (a spin-up's creep flux passes any threshold): the
+        # interval between the developed runs, wider where runs between them are not developed
+        used = [n for n in names if n not in undeveloped]
+        pts = [point(n) for n in used]
         found = onset.critical_interval(pts, cfg["flux_threshold"], cfg["sigmas"])
-        extra = {"cases": names, "jump": onset.largest_jump(pts),
-                 "moving": [per_case[n].get("moving_fraction_top", math.nan) for n in names],
+        extra = {"cases": used, "jump": onset.largest_jump(pts),
+                 "moving": [per_case[n].get("moving_fraction_top", math.nan) for n in used],
                  "sensitivity": {f: onset.critical_interval(pts, cfg["flux_threshold"] * f, cfg["sigmas"])
                                  for f in (1 / 3, 3.0)}}
-        undeveloped = [n for n in names if not per_case[n].get("developed", False)]
         if undeveloped:
-            # the onset from stationary windows only: a spin-up's creep flux passes any threshold
-            out[key] = {**found, "low": None, "high": None, "first_look": (found["low"], found["high"]),
-                        "undeveloped": undeveloped, **extra}
-        else:
-            out[key] = {**found, **extra}
+            every = onset.critical_interval([point(n) for n in names], cfg["flux_threshold"], cfg["sigmas"])
+            extra.update(undeveloped=undeveloped, all_cases=names, first_look=(every["low"], every["high"]))
+        out[key] = {**found, **extra}
     return out
 
 
@@ -225,10 +227,14 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
         if r.get("missing"):
             note = f"incomplete sweep ({r['n']} runs): not run {', '.join(r['missing'])}"
         elif r.get("undeveloped"):
-            note = (f"no onset from runs not developed ({len(r['undeveloped'])} of {r['n']}: "
-                    f"{', '.join(r['undeveloped'][:4])}{', ...' if len(r['undeveloped']) > 4 else ''}); "
-                    f"a first look from them: ({_g(r['first_look'][0])}, {_g(r['first_look'][1])}); "
-                    + _sensitivity(r))
+            u, n_all = r["undeveloped"], len(r["all_cases"])
+            left = (f"{len(u)} of {n_all} runs not developed, left out: {', '.join(u[:4])}{', ...' if len(u) > 4 else ''}; "
+                    f"from all {n_all} (ours, not stationary): ({_g(r['first_look'][0])}, {_g(r['first_look'][1])})")
+            if r["n"] < 2:
+                note = f"no onset: fewer than two developed runs; {left}"
+            else:
+                note = (f"from the {r['n']} developed runs, threshold {cfg['flux_threshold']:g} (ours); {left}; "
+                        + _sensitivity(r))
         elif r and r["low"] is None and r["high"] is not None:
             note = (f"mobile from the sweep's first run on (theta {_g(r['high'])}): the onset lies below the sweep; "
                     f"threshold {cfg['flux_threshold']:g} (ours); {r['n']} runs")
@@ -239,8 +245,9 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
                     + _sensitivity(r))
         src = ("abstract, Sec. IV C (Fig. 14)" if declared[key].figure == 14
                else "Sec. IV C (Fig. 15: no clear trend with Re)")
-        d = _developed(per_case, r.get("cases", []))
-        needs = sorted(set(r.get("cases", [])) | set(r.get("missing", []))) or list(declared[key].cases)
+        behind = r.get("cases", []) if r.get("low") is not None or r.get("high") is not None else r.get("all_cases", r.get("cases", []))
+        d = _developed(per_case, behind)
+        needs = sorted(set(r.get("all_cases", r.get("cases", []))) | set(r.get("missing", []))) or list(declared[key].cases)
         rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note, needs=needs))
         rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note, needs=needs))
     return rows

@@ -59,16 +59,34 @@ def test_numbers_table_and_critical_interval_of_every_sweep(tmp_path):
     # and the largest rise of the flux, x5000 from 0.10 to 0.15
     assert "threshold /3: (0.1, 0.15), x3: (0.1, 0.15)" in lo["note"]
     assert "largest flux rise x5e+03 between theta 0.1 and 0.15" in lo["note"]
-    # the onset from developed runs only: a sweep of undeveloped runs gives none, and its first look in the note
+    # the onset from developed runs only: a sweep of undeveloped runs gives none, and the reading
+    # from all of them in the note
     rr3 = rows[("critical_theta_low", "sweep Re 0.12, density ratio 3")]
-    assert rr3["ours"] is None and "first look from them: (0.15, 0.2)" in rr3["note"]
-    assert rr3["developed"].startswith("no: 4 of 4")
+    assert rr3["ours"] is None and "no onset: fewer than two developed runs" in rr3["note"]
+    assert "from all 4 (ours, not stationary): (0.15, 0.2)" in rr3["note"] and rr3["developed"].startswith("no: 4 of 4")
     assert rows[("critical_theta_high", "sweep Re 0.6, density ratio 4")]["ours"] == 0.15
     assert rows[("Re", "A")]["ours"] is None  # not run: no number, no difference
     # a sweep with a run missing gives no interval, and says which is missing
     part = numbers_table(per_case, cases_path=_catalogue(tmp_path, per_case, ["S_Re0p12_rr4_th9"]))
     (lo,) = [r for r in part if (r["quantity"], r["case"]) == ("critical_theta_low", "sweep Re 0.12, density ratio 4")]
     assert lo["ours"] is None and "not run S_Re0p12_rr4_th9" in lo["note"]
+
+
+def test_the_onset_is_read_between_the_developed_runs_alone(tmp_path):
+    """Runs whose windows are not stationary are left out of the onset, whichever side their flux
+    lies on: a sweep at rest at 0.05, stopping at 0.10 and 0.15 (not developed: a flux that still
+    falls) and moving from 0.2 gives (0.05, 0.2) from its developed runs, not the (0.15, 0.2) that
+    all four would give, and the row counts as developed; its note names what was left out."""
+    q = [(0.05, 1e-6), (0.10, 2e-3), (0.15, 1e-4), (0.2, 3e-2), (0.3, 5e-2)]
+    per_case = _sweep("S_Re0p12_rr4", 0.12, 4.0, q)
+    for i in (1, 2):
+        per_case[f"S_Re0p12_rr4_th{i}"].update(developed=False, not_developed_because="flux_trend = -2.8 (limit 0.5)")
+    rows = {(r["quantity"], r["case"]): r for r in numbers_table(per_case, cases_path=_catalogue(tmp_path, per_case))}
+    lo, hi = (rows[(k, "sweep Re 0.12, density ratio 4")] for k in ("critical_theta_low", "critical_theta_high"))
+    assert (lo["ours"], hi["ours"]) == (0.05, 0.2) and lo["developed"] == hi["developed"] == "yes"
+    assert "from the 3 developed runs" in lo["note"] and "2 of 5 runs not developed, left out: S_Re0p12_rr4_th1, S_Re0p12_rr4_th2" in lo["note"]
+    assert "from all 5 (ours, not stationary): (0.15, 0.2)" in lo["note"]
+    assert sorted(lo["needs"].split()) == sorted(per_case)  # judged only with every run of the sweep at hand
 
 
 def test_a_sweep_finds_the_runs_it_shares_with_named_cases(tmp_path):

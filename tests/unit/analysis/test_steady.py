@@ -126,5 +126,7 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
     # the stored file's own numbers win over the row's
     assert "P_Fz_gt_1" in kept["C"]
     sweep = onset_intervals(with_aliases(kept))[(0.12, 4.0)]
-    assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["cases"])
+    # counted among the sweep's runs: B (0.20, developed) in its onset, A (0.10) left out as not developed
+    assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["all_cases"])
+    assert "S_Re0p12_rr4_th0p2" in sweep["cases"] and "S_Re0p12_rr4_th0p1" in sweep["undeveloped"]
     assert not {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} & set(sweep.get("missing", []))
