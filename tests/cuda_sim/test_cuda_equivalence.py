@@ -140,20 +140,27 @@ def test_the_device_forcing_clears_what_a_sphere_left_when_it_moved():
     between two forcings leaves its old support outside the planes of its new one; the old must
     still be cleared, so the spread field after the second forcing equals the CPU's (1e-12
     relative, the atomics' bound above) and is zero where only the old support was, and the top
-    of the grid, which neither reaches, is not scanned."""
+    of the grid, which neither reaches, is not scanned. A third forcing, back up, spreads its
+    volumes (row-sum scaling) into the field the first used, which the second must have cleared."""
     res = []
     for b in ("cpu", "cuda"):
         fl = Fluid((10, 8, 28), 0.1, wall_velocity_top=(0.02, 0.0), force_field=True, backend=b)
         ib = SphereBoundary(2.6, Forcing.from_section({"iterations": 1, "scaling": "row_sum"}), blocks=True)
         v, w = np.array([[0.003, -0.001, 0.0]]), np.array([[0.0, 0.001, 0.0]])
-        for z in (14.3, 6.2):
-            ib.force(fl, np.array([[5.1, 4.2, z]]), v, w)
+        out = []
+        for z in (14.3, 6.2, 11.0):
+            F, T, _ = ib.force(fl, np.array([[5.1, 4.2, z]]), v, w)
             fl.step()
-        res.append(fl.backend.to_host(fl.field).copy())
-    f0, f1 = res
+            out.append((fl.backend.to_host(fl.field).copy(), F, T))
+        res.append(out)
+        if b == "cuda":
+            assert ib.step.planes(np.array([[5.1, 4.2, 6.2]]), 28, False)[1] < 27  # the top is not scanned
+    (f0, _, _), (f1, _, _) = res[0][1], res[1][1]  # after the jump down
     assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
     assert np.abs(f1[:, 12:18]).max() == 0.0 and np.abs(f1[:, 5:8]).max() > 0.0
-    assert ib.step.planes_prev[1] < 14 and ib.step.planes(np.array([[5.1, 4.2, 6.2]]), 28, False)[1] < 27
+    (f0, F0, T0), (f1, F1, T1) = res[0][2], res[1][2]  # and back up: forces from clean row sums
+    assert np.abs(f1 - f0).max() < 1e-12 * np.abs(f0).max()
+    assert np.allclose(F1, F0, rtol=1e-12, atol=0) and np.allclose(T1, T0, rtol=1e-12, atol=0)
 
 
 # two free spheres close to a fixed one and to each other, between walls: collisions and

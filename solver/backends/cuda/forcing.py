@@ -1,21 +1,22 @@
-"""The immersed boundary's step shaped for the GPU: the forcing of solver/ibm.py in five launches
+"""The immersed boundary's step shaped for the GPU: the forcing of solver/ibm.py in four launches
 for one row-sum-scaled pass (two more per further pass), with its work arrays and launch
 configurations made once and the sphere state crossing the bus once each way.
 
 1. `points_and_marks` (one thread per point): surface position and velocity, support and weights
-   (the surface_state and support_weights of ibm.py), and the point's support nodes marked in this
-   step's mask.
+   (the surface_state and support_weights of ibm.py), the point's support nodes marked in this
+   step's mask and, for the row sums of the scaling, its volume spread onto this step's volumes
+   field (atomics, ibm.py's spread).
 2. `clear_and_ustar` (one thread per node of the planes that this step's supports or the previous
    step's can reach, found from the centres on the host: not the grid above a bed): the force
-   field and the spread volumes cleared where the previous step spread (the other of two masks,
-   cleared with them, so that it is empty when its turn to be marked comes), and u* computed
-   where this step's supports reach.
-3. `spread` of the point volumes (ibm.py's, atomics), for the row sums of the scaling.
-4. `correct_spheres` (one block per sphere, its threads over its points): interpolation, row-sum
+   field and the previous step's volumes cleared where the previous step spread (the other of two
+   masks, cleared with them, so that it is empty when its turn to be marked comes), and u*
+   computed where this step's supports reach. The volumes are two fields like the masks: a step
+   spreads into its own, which the step before it left cleared, before anything is cleared.
+3. `correct_spheres` (one block per sphere, its threads over its points): interpolation, row-sum
    scale and correction in one pass over each point's support (kernels/ibm.py, correct_at); on the
    last pass the block sums the force and torque on its sphere (a tree reduction in shared memory
    instead of one thread per sphere over all its points).
-5. `spread` of the corrections (atomics).
+4. `spread` of the corrections (atomics).
 
 The centres and velocities of the spheres go over packed in one pinned host buffer, and the force
 and torque come back packed in another. Sums differ from the CPU's by round-off only: the spreading
@@ -31,7 +32,7 @@ from numba import cuda, float64, int64
 from ..kernels import ibm as B
 from .device import body
 from .fluid import cell
-from .ibm import clear_node, interpolate, mark_point, spread, ustar_node
+from .ibm import clear_node, interpolate, mark_point, spread, spread_point, ustar_node
 from .launch import TPB, blocks, walls_and_force
 from .reduce import residual as host_residual
 
@@ -44,9 +45,11 @@ point_moment = body(B.point_moment)
 
 
 @cuda.jit
-def points_and_marks(state, normals, radius, kind, z_periodic, X, Us, i0, wts, mask):
+def points_and_marks(state, normals, radius, kind, z_periodic, X, Us, i0, wts, mask, dV, volumes):
     """Per point: position and rigid-body velocity (state: the spheres' x, v, w packed, (ns, 9)),
-    first support node and weights, and mask = 1 on its support's nodes (the mask must be empty)."""
+    first support node and weights, mask = 1 on its support's nodes (the mask must be empty) and,
+    where volumes has a component, the point's volume dV delta spread onto it with atomics (for
+    the row sums of the scaling; volumes must be empty: the step's own of two, module docstring)."""
     n = normals.shape[0]
     L = cuda.grid(1)
     if L >= X.shape[0]:
@@ -55,6 +58,11 @@ def points_and_marks(state, normals, radius, kind, z_periodic, X, Us, i0, wts, m
     surface_point(s, L - s * n, L, state[:, 0:3], state[:, 3:6], state[:, 6:9], normals, radius, X, Us)
     support_point(L, X, kind, i0, wts)
     mark_point(L, i0, wts.shape[2], z_periodic, mask)
+    if volumes.shape[0] > 0:
+        nz, ny, nx = mask.shape
+        ii = cuda.local.array(4, int64)
+        jj = cuda.local.array(4, int64)
+        spread_point(L, X, dV, 1, i0, wts, wts.shape[2], nx, ny, nz, z_periodic, 0, nz, ii, jj, volumes)
 
 
 @cuda.jit
@@ -143,7 +151,9 @@ class DeviceForcing:
         self.scale = cuda.to_device(np.ones(N))
         self.masks = [cuda.to_device(np.zeros(shape, dtype=np.uint8)) for _ in range(2)]
         self.ustar = cuda.to_device(np.zeros((3,) + shape))
-        self.aux = cuda.to_device(np.zeros((1 if bd.forcing.scaled else 0,) + shape))
+        # the spread point volumes of the row-sum scaling, two like the masks: a step spreads into
+        # its own while the other, the previous step's, is cleared where that step's mask is set
+        self.auxs = [cuda.to_device(np.zeros((1 if bd.forcing.scaled else 0,) + shape)) for _ in range(2)]
         self.none = cuda.to_device(np.zeros((0, 1, 1, 1)))
         self.none_out = cuda.to_device(np.zeros((0, 0)))
         self.state_h = cuda.pinned_array((n_spheres, 9))
@@ -193,17 +203,16 @@ class DeviceForcing:
         self.state_h[:, 6:9] = w
         self.state.copy_to_device(self.state_h, stream=st)
         cur, prev = self.masks[self.turn], self.masks[1 - self.turn]
+        aux, aux_prev = self.auxs[self.turn], self.auxs[1 - self.turn]
         self.turn = 1 - self.turn
         self.points_and_marks(self.state, self.normals, float(bd.a_g), int(bd.kind), zp, self.X, self.Us, self.i0, self.wts,
-                      cur)
+                              cur, float(bd.dV), aux)
         z0, z1 = self.planes(x, fluid.nz, zp)
-        self.clear_and_ustar(fluid.h, z0, z1, prev, cur, fluid.field, self.aux, zp, *walls_and_force(fluid.uwall, fluid.g),
+        self.clear_and_ustar(fluid.h, z0, z1, prev, cur, fluid.field, aux_prev, zp, *walls_and_force(fluid.uwall, fluid.g),
                              self.ustar)
-        if bd.forcing.scaled:
-            self.spread(self.FL, float(bd.dV), self.i0, self.wts, zp, self.aux)
         for it in range(bd.iterations):
             first, last = it == 0, it == bd.iterations - 1
-            self.correct_spheres(self.ustar if first else fluid.field, self.aux, first, last, zp, self.i0, self.wts, self.Us,
+            self.correct_spheres(self.ustar if first else fluid.field, aux, first, last, zp, self.i0, self.wts, self.Us,
                            self.Ustar, self.Uf, self.scale, float(bd.fraction), 0.5 / rho, 2.0 * rho, self.FL,
                            self.dF, float(bd.dV), self.normals, float(bd.a_g), self.FT)
             self.spread(self.dF, float(bd.dV), self.i0, self.wts, zp, fluid.field)

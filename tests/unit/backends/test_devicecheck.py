@@ -76,9 +76,9 @@ def test_the_whole_check_runs_under_the_simulator(tmp_path):
     assert h["profile.step_s"] > 0 and {"fluid", "immersed boundary"} <= set(h["profile.operators_s_per_step"])
     per = h["profile.per_step"]
     # a coupled step with one row-sum-scaled pass (solver/backends/cuda/forcing.py): the forcing's
-    # five launches (points and marks, clear and u*, two spreads, the per-sphere correction and
-    # totals) and the fluid's one; the spheres' state goes over in one copy and comes back in one
-    assert per["launches"]["stream_collide"] == 1 and per["launches"]["spread"] == 2, per
+    # four launches (points, marks and volumes, clear and u*, the per-sphere correction and totals,
+    # the spread) and the fluid's one; the spheres' state goes over in one copy and comes back in one
+    assert per["launches"]["stream_collide"] == 1 and per["launches"]["spread"] == 1, per
     assert per["launches"]["correct_spheres"] == 1 and "correction" not in per["launches"], per
-    assert per["launches_total"] == 6 and per["to_device"] == 1 and per["to_host"] == 1, per
+    assert per["launches_total"] == 5 and per["to_device"] == 1 and per["to_host"] == 1, per
     assert h["profile.sample_s"] > 0 and h["profile.checkpoint_s"] > 0
