@@ -24,7 +24,7 @@ def stability(rho, u, umax):
 
 
 @njit(cache=True)
-def interstitial_mean(u, mask, out, count):
+def interstitial_mean(u, mask, out):
     """out[k] = the mean of u over the cells of plane k where mask == 0 (NaN where there are none)."""
     nz, ny, nx = mask.shape
     for k in range(nz):
@@ -36,7 +36,6 @@ def interstitial_mean(u, mask, out, count):
                     s += u[k, j, i]
                     c += 1
         out[k] = s / c if c > 0 else np.nan
-        count[k] = c
 
 
 def sample(h, rho, u, solid) -> dict:
@@ -47,7 +46,7 @@ def sample(h, rho, u, solid) -> dict:
            "mom": (rho[None] * u).sum(axis=(1, 2, 3))}
     if solid is not None:
         ux = np.empty(rho.shape[0])
-        interstitial_mean(u[0], solid, ux, np.empty(rho.shape[0], dtype=np.int64))
+        interstitial_mean(u[0], solid, ux)
         out["ux_interstitial"] = ux
     return out
 

@@ -148,7 +148,6 @@ class Reductions:
 
     def __init__(self):
         self._work: dict = {}
-        self._bad = None
 
     def _get(self, key, make):
         if key not in self._work:
@@ -156,11 +155,10 @@ class Reductions:
         return self._work[key]
 
     def stability(self, rho, u, umax) -> int:
-        if self._bad is None:
-            self._bad = cuda.device_array(1, dtype=np.int64)
-        fill[1, 1](self._bad, 0)
-        stability[blocks(rho.size), TPB](rho, u, float(umax) ** 2, self._bad)
-        return int(self._bad.copy_to_host()[0])
+        bad = self._get("bad", lambda: cuda.device_array(1, dtype=np.int64))
+        fill[1, 1](bad, 0)
+        stability[blocks(rho.size), TPB](rho, u, float(umax) ** 2, bad)
+        return int(bad.copy_to_host()[0])
 
     def total(self, h) -> float:
         nz = h.shape[1]
