@@ -219,6 +219,7 @@ properties:
           enabled: {type: boolean, default: false}
           delta: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2, description: cutoff gap, in radii}
           eps: {type: number, exclusiveMinimum: 0, default: 2.0e-4, description: saturation gap, in radii}
+          list_skin: {type: number, minimum: 0, maximum: 2, default: 0.3, description: "margin of the pair list kept across steps, in radii: built again when a centre has moved 0.45 of it (0: built every step); the pairs, and every bit of a run, do not depend on it (solver/particles/neighbours.py::KeptPairs)"}
       spheres:
         type: array
         minItems: 1

@@ -72,8 +72,9 @@ class Lubrication:
 
     delta: float
     eps: float
+    list_skin: float
 
     @classmethod
     def of_scene(cls, scene: dict) -> "Lubrication | None":
         lub = scene["particles"]["lubrication"]
-        return cls(float(lub["delta"]), float(lub["eps"])) if lub["enabled"] else None
+        return cls(float(lub["delta"]), float(lub["eps"]), float(lub["list_skin"])) if lub["enabled"] else None

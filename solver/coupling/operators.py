@@ -16,7 +16,7 @@ from ..fluid import Fluid
 from ..ibm import SphereBoundary
 from ..particles.advance import advance
 from ..particles.lubrication import apply as lubricate
-from ..particles.neighbours import build_neighbours
+from ..particles.neighbours import KeptPairs
 from ..particles.spheres import Spheres
 
 
@@ -80,14 +80,15 @@ class Lubrication:
         self.settings = settings
         self.nu = nu
         self.force = np.zeros_like(spheres.x)
+        a = spheres.a
+        self.pairs = KeptPairs(a * (2.0 + settings.delta), a * settings.list_skin, spheres.box[0], spheres.box[1])
 
     def __call__(self, s: State, residual: bool = False):
         sp, lub = s.spheres, self.settings
         a = sp.a
         Lx, Ly = sp.box[0], sp.box[1]
-        cutoff = a * (2.0 + lub.delta)
-        start, partners = build_neighbours(sp.x, sp.obstacle, cutoff, Lx, Ly)
-        s.pairs = (start, partners, cutoff)
+        start, partners = self.pairs(sp.x, sp.obstacle)
+        s.pairs = (start, partners, self.pairs.cutoff)
         self.force[:] = 0.0
         # the excess mass m_e is the inertia every non-hydrodynamic force acts on (spheres.py)
         lubricate(sp.x, sp.v, sp.obstacle, a, sp.m_eff, 1.0, self.nu, lub.delta * a, lub.eps * a, 1.0,
