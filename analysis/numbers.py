@@ -121,14 +121,15 @@ def sweeps(per_case: dict, cases_path: Path = CASES) -> dict:
 def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
     """The critical-Shields interval of every sweep (analysis/onset.py), by (Re, density ratio);
     a sweep some of whose runs are not in the run is reported with them as `missing` and no
-    interval (an onset read off part of a sweep would be an artefact of what ran)."""
+    interval (an onset read off part of a sweep would be an artefact of what ran). `behind`: the
+    runs whose development the interval depends on."""
     cfg = settings.load()["onset"]
     declared = shields_sweeps(cases_path)
     out = {}
     for key, names in sweeps(per_case, cases_path).items():
         missing = sorted(set(declared[key].cases) - set(per_case))
         if missing:
-            out[key] = {"low": None, "high": None, "missing": missing, "cases": names, "n": len(names)}
+            out[key] = {"low": None, "high": None, "missing": missing, "cases": names, "n": len(names), "behind": names}
             continue
         # the sweep's grid of target theta: "between the second and third data point" (Sec. IV C)
         # names grid points; the measured theta of each run is within a few % of its target
@@ -147,6 +148,8 @@ def onset_intervals(per_case: dict, cases_path: Path = CASES) -> dict:
         if undeveloped:
             every = onset.critical_interval([point(n) for n in names], cfg["flux_threshold"], cfg["sigmas"])
             extra.update(undeveloped=undeveloped, all_cases=names, first_look=(every["low"], every["high"]))
+        # the runs a row's developed flag speaks for: those read, or the whole sweep when none gave an interval
+        extra["behind"] = used if found["low"] is not None or found["high"] is not None else names
         out[key] = {**found, **extra}
     return out
 
@@ -245,8 +248,7 @@ def onset_rows(per_case: dict, paper_interval, cases_path: Path = CASES) -> list
                     + _sensitivity(r))
         src = ("abstract, Sec. IV C (Fig. 14)" if declared[key].figure == 14
                else "Sec. IV C (Fig. 15: no clear trend with Re)")
-        behind = r.get("cases", []) if r.get("low") is not None or r.get("high") is not None else r.get("all_cases", r.get("cases", []))
-        d = _developed(per_case, behind)
+        d = _developed(per_case, r.get("behind", []))
         needs = sorted(set(r.get("all_cases", r.get("cases", []))) | set(r.get("missing", []))) or list(declared[key].cases)
         rows.append(_row("critical_theta_low", label, paper_interval[0], r.get("low"), src, d, note, needs=needs))
         rows.append(_row("critical_theta_high", label, paper_interval[1], r.get("high"), src, d, note, needs=needs))
