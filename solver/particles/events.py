@@ -24,7 +24,9 @@ NONE = -3
 def _pair_time(x, v, tl, t_now, i, j, d2, Lx, Ly):
     """Time after t_now until spheres i and j touch (|r| = d) moving on straight lines; inf if
     never. Positions are stored at each sphere's own clock tl (delayed update), so a collision
-    costs O(neighbours), not O(spheres)."""
+    costs O(neighbours), not O(spheres). Written without branches (the root is taken, and
+    discarded, also for pairs that never touch): which case a pair is in cannot be predicted,
+    and a mispredicted branch costs more than the square root."""
     hi = t_now - tl[i]
     hj = t_now - tl[j]
     rx = min_image(x[j, 0] + v[j, 0] * hj - x[i, 0] - v[i, 0] * hi, Lx)
@@ -34,19 +36,16 @@ def _pair_time(x, v, tl, t_now, i, j, d2, Lx, Ly):
     uy = v[j, 1] - v[i, 1]
     uz = v[j, 2] - v[i, 2]
     b = rx * ux + ry * uy + rz * uz
-    if b >= 0.0:
-        return INF  # separating or at rest relative to each other
     c = rx * rx + ry * ry + rz * rz - d2
-    if c <= 0.0:
-        return 0.0  # touching (to round-off) and approaching
     uu = ux * ux + uy * uy + uz * uz
     disc = b * b - uu * c
-    if disc < 0.0:
-        return INF
-    return c / (-b + math.sqrt(disc))  # stable form of (-b - sqrt(disc)) / uu
+    den = -b + math.sqrt(max(disc, 0.0))  # positive wherever b < 0, the only case kept
+    t = c / (1.0 if den <= 0.0 else den)  # stable form of (-b - sqrt(disc)) / uu; a NaN stays NaN
+    t = 0.0 if c <= 0.0 else t  # touching (to round-off) and approaching
+    return INF if (b >= 0.0) | (disc < 0.0) else t  # separating, at rest relative, or passing by
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners):
     best = INF
     who = NONE
@@ -74,37 +73,37 @@ def _next_event(i, x, v, tl, t_now, fixed, a, Lx, Ly, zlo, zhi, start, partners)
 
 
 @njit(cache=True, inline="always")
-def _heap_swap(ht, hp, a, b):
-    ht[a], ht[b] = ht[b], ht[a]
-    for c in range(4):
-        hp[a, c], hp[b, c] = hp[b, c], hp[a, c]
-
-
-@njit(cache=True, inline="always")
 def _heap_push(ht, hp, size, t, i, j, ci, cj):
     """Insert event (t; i, j, stamps ci, cj) (the caller keeps size below the capacity);
-    returns the new size."""
+    returns the new size. Parents later than t move down into the hole, and the event is
+    written once where it stops: the comparisons, and so the heap, of swapping it up step by step."""
     k = size
+    while k > 0:
+        p = (k - 1) // 2
+        if ht[p] <= t:
+            break
+        ht[k] = ht[p]
+        for c in range(4):
+            hp[k, c] = hp[p, c]
+        k = p
     ht[k] = t
     hp[k, 0] = i
     hp[k, 1] = j
     hp[k, 2] = ci
     hp[k, 3] = cj
-    while k > 0:
-        p = (k - 1) // 2
-        if ht[p] <= ht[k]:
-            break
-        _heap_swap(ht, hp, p, k)
-        k = p
     return size + 1
 
 
 @njit(cache=True, inline="always")
 def _heap_pop(ht, hp, size):
-    """Remove the root (read it before calling); returns the new size."""
+    """Remove the root (read it before calling); returns the new size. The last event sinks
+    from the root through a hole (earlier children move up), written once where it stops."""
     size -= 1
-    ht[0] = ht[size]
-    hp[0] = hp[size]
+    t = ht[size]
+    e0 = hp[size, 0]
+    e1 = hp[size, 1]
+    e2 = hp[size, 2]
+    e3 = hp[size, 3]
     k = 0
     while True:
         c = 2 * k + 1
@@ -112,10 +111,17 @@ def _heap_pop(ht, hp, size):
             break
         if c + 1 < size and ht[c + 1] < ht[c]:
             c += 1
-        if ht[k] <= ht[c]:
+        if t <= ht[c]:
             break
-        _heap_swap(ht, hp, c, k)
+        ht[k] = ht[c]
+        for q in range(4):
+            hp[k, q] = hp[c, q]
         k = c
+    ht[k] = t
+    hp[k, 0] = e0
+    hp[k, 1] = e1
+    hp[k, 2] = e2
+    hp[k, 3] = e3
     return size
 
 
