@@ -23,6 +23,16 @@ def min_image(d, L):
 
 
 @njit(cache=True, inline="always")
+def _near(x, i, j, c2, Lx, Ly):
+    """Whether centres i and j are closer than sqrt(c2) (minimum image in x and y): the one test
+    every list here makes, written once so that all of them decide alike to the bit."""
+    rx = min_image(x[j, 0] - x[i, 0], Lx)
+    ry = min_image(x[j, 1] - x[i, 1], Ly)
+    rz = x[j, 2] - x[i, 2]
+    return rx * rx + ry * ry + rz * rz < c2
+
+
+@njit(cache=True, inline="always")
 def _cell_row(c, n, out):
     """The distinct cells c - 1, c, c + 1 (periodic) of a row of n cells; returns how many."""
     if n == 1:
@@ -61,10 +71,7 @@ def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj):
                     j = head[(z2 * ncy + ys[b]) * ncx + xs[q]]
                     while j >= 0:
                         if j > i and not (fixed[i] and fixed[j]):
-                            rx = min_image(x[j, 0] - x[i, 0], Lx)
-                            ry = min_image(x[j, 1] - x[i, 1], Ly)
-                            rz = x[j, 2] - x[i, 2]
-                            if rx * rx + ry * ry + rz * rz < c2:
+                            if _near(x, i, j, c2, Lx, Ly):
                                 if not count_only:
                                     if m >= cap:
                                         return -1
@@ -213,10 +220,7 @@ def _from_kept(x, cutoff, Lx, Ly, first, js):
         m0 = m
         for k in range(first[i], first[i + 1]):
             j = js[k]
-            rx = min_image(x[j, 0] - x[i, 0], Lx)
-            ry = min_image(x[j, 1] - x[i, 1], Ly)
-            rz = x[j, 2] - x[i, 2]
-            if rx * rx + ry * ry + rz * rz < c2:
+            if _near(x, i, j, c2, Lx, Ly):
                 r = _visit_rank(cxyz[i], cxyz[j], ncx, ncy, ncz)
                 if r < 0:
                     continue
@@ -290,10 +294,7 @@ def within(x, start, partners, cutoff, Lx, Ly):
         out[i] = m
         for k in range(start[i], start[i + 1]):
             j = partners[k]
-            rx = min_image(x[j, 0] - x[i, 0], Lx)
-            ry = min_image(x[j, 1] - x[i, 1], Ly)
-            rz = x[j, 2] - x[i, 2]
-            if rx * rx + ry * ry + rz * rz < c2:
+            if _near(x, i, j, c2, Lx, Ly):
                 keep[m] = j
                 m += 1
     out[n] = m
