@@ -34,7 +34,7 @@ from .device import body
 from .fluid import cell
 from .ibm import clear_node, interpolate, mark_point, spread, spread_point, ustar_node
 from .launch import TPB, blocks, walls_and_force
-from .reduce import residual as host_residual
+from .reduce import residual as host_residual, tree
 
 SPHERE_TPB = 128  # threads per sphere in correct_spheres (a power of two: the tree reduction)
 
@@ -118,13 +118,7 @@ def correct_spheres(src, aux, first, last, z_periodic, i0, wts, Us, Ustar, Uf, s
     part[4, t] = a4
     part[5, t] = a5
     cuda.syncthreads()
-    w = SPHERE_TPB // 2
-    while w > 0:
-        if t < w:
-            for c in range(6):
-                part[c, t] += part[c, t + w]
-        cuda.syncthreads()
-        w //= 2
+    tree(part, t, SPHERE_TPB, 6, -1)
     if t == 0:
         for c in range(6):
             FT[s, c] = -part[c, 0]

@@ -47,6 +47,24 @@ def _greater(b, a):
     return b > a or b != b
 
 
+@cuda.jit(device=True)
+def tree(part, t, width, columns, max_column):
+    """The block's tree reduction in shared memory: part[c, 0] becomes the sum over the width
+    (a power of two) threads' part[c, t] of every column c, the largest (NaN kept: _greater) for
+    column max_column (-1: none). Every thread of the block calls it (it synchronises)."""
+    w = width // 2
+    while w > 0:
+        if t < w:
+            for c in range(columns):
+                if c == max_column:
+                    if _greater(part[c, t + w], part[c, t]):
+                        part[c, t] = part[c, t + w]
+                else:
+                    part[c, t] += part[c, t + w]
+        cuda.syncthreads()
+        w //= 2
+
+
 @cuda.jit
 def plane_sums(h, rho, u, solid, use_solid, out):
     """out[z, :] over the cells of plane z (one block per plane): sums of rho, u_x, u_y,
@@ -86,17 +104,7 @@ def plane_sums(h, rho, u, solid, use_solid, out):
     for c in range(COLUMNS):
         part[c, t] = s[c]
     cuda.syncthreads()
-    w = PLANE_TPB // 2
-    while w > 0:
-        if t < w:
-            for c in range(COLUMNS):
-                if c == U2MAX:
-                    if _greater(part[c, t + w], part[c, t]):
-                        part[c, t] = part[c, t + w]
-                else:
-                    part[c, t] += part[c, t + w]
-        cuda.syncthreads()
-        w //= 2
+    tree(part, t, PLANE_TPB, COLUMNS, U2MAX)
     if t == 0:
         for c in range(COLUMNS):
             out[z, c] = part[c, 0]
@@ -114,17 +122,12 @@ def plane_totals(h, out):
         x = c - y * nx
         for q in range(nq):
             d += h[q, z, y, x]
-    part = cuda.shared.array(PLANE_TPB, float64)
-    part[t] = d
+    part = cuda.shared.array((1, PLANE_TPB), float64)
+    part[0, t] = d
     cuda.syncthreads()
-    w = PLANE_TPB // 2
-    while w > 0:
-        if t < w:
-            part[t] += part[t + w]
-        cuda.syncthreads()
-        w //= 2
+    tree(part, t, PLANE_TPB, 1, -1)
     if t == 0:
-        out[z] = part[0]
+        out[z] = part[0, 0]
 
 
 @cuda.jit
