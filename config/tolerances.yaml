@@ -131,9 +131,6 @@ critical_theta_low:
   quick: null
   smoke: null
   reason: at paper fidelity the transition must fall in the same interval of the sweep's theta values
-  disagrees:
-    steady:
-      "sweep Re 0.12, density ratio 4": &onset_steady "the Re 0.12, density ratio 4 sweep at steady (a = 3, one bed, all eight runs, 198-300/gamma0, windows from 100/gamma0) gives (0.05, 0.20) from its four developed runs against the paper's (0.10, 0.15): theta 0.05 at rest (phi' -0.0004 +- 0.0004), 0.20 (B) 0.020, 0.30 0.046, 0.42 (C) 0.081; the same at a third and at three times the flux threshold 3.3e-3 (ours). Left out as not developed: A (0.10) and theta 0.15, whose beds come to rest inside the window (flux trends -0.83 +- 0.21 and -2.8 +- 0.6 of their means, limit 0.5; phi' 0.0004 and 0.0026), and theta 0.64 and 0.8, whose beds still swell and whose flux still rises (bed height trends 0.10 and 0.16; phi' 0.178 and 0.251). From all eight (not stationary) (0.15, 0.20); top spheres moving > 2a 0%, 0%, 2%, 34%, 50%, 91%, 100%, 100%"
   unsupported: >
     every quick sweep is mobile from its first run (theta 0.05) on: the creep flux of a bed that has
     not settled (0.009 at theta 0.05, 0.015 at 0.10, Re 0.12) is 3-5 times the mobility threshold
@@ -145,7 +142,7 @@ critical_theta_high:
   reason: as critical_theta_low
   disagrees:
     steady:
-      "sweep Re 0.12, density ratio 4": *onset_steady  # the same runs and reading as critical_theta_low
+      "sweep Re 0.12, density ratio 4": "the Re 0.12, density ratio 4 sweep at steady (a = 3, one bed, all eight runs, 198-300/gamma0, windows from 100/gamma0) gives (0.10, 0.20) from its five developed runs against the paper's (0.10, 0.15): its lower end is the paper's, its upper one a grid step above: theta 0.05 at rest (phi' -0.0004 +- 0.0004), 0.10 (A, to 297/gamma0) at rest (0.0003 +- 0.0003, no top sphere moved 2a), 0.20 (B) 0.020, 0.30 0.046, 0.42 (C) 0.081; the same at a third and at three times the flux threshold 3.3e-3 (ours). Left out as not developed: theta 0.15, whose bed comes to rest inside its window (flux trend -2.8 +- 0.6 of its mean, limit 0.5; phi' 0.0026), and theta 0.64 and 0.8, whose beds still swell and whose flux still rises (bed height trends 0.10 and 0.16; phi' 0.178 and 0.251). From all eight (not stationary) (0.15, 0.20); top spheres moving > 2a 0%, 0%, 2%, 34%, 50%, 91%, 100%, 100%"
   unsupported: as critical_theta_low
 P_Fz_gt_1_max_theta_le_0p1:
   paper: 0.0
@@ -172,4 +169,7 @@ P_Fx_gt_1_min_theta_ge_0p1:
   quick: 0.0
   smoke: null
   reason: as P_Fz_gt_1_max_theta_le_0p1; measured at quick 0.011 at theta 0.10, 0.05-0.65 above
+  disagrees:
+    steady:
+      "sweep Re 0.12, density ratio 4": "at steady (a = 3) case A (theta 0.10, to 297/gamma0, developed: a bed at rest over its window, phi' 0.0003 +- 0.0003, no top sphere moved 2a) gives P(F_x* > 1) = 0.17% over the last 100 a^2/nu, below our reading of the paper's \"non-zero for theta >= 0.1\" (at least 0.01): non-zero, but rare; 1.3% with the collision and lubrication kicks' reaction left in the force (not the paper's force); above it 4.5% at theta 0.15, 10% (B+), 22% at 0.3, 39% (C), 49% and 57% at 0.64 and 0.8"
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)

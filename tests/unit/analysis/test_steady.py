@@ -104,11 +104,12 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
 
 
 def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_path):
-    """Runs joined before case_numbers.json existed (A, B, B2 of the stored folder) are in its
+    """Runs joined before case_numbers.json existed (B and B2 of the stored folder) are in its
     runs.csv only; their rows give a sweep what its onset reads (flux, its standard error, the
-    moving fraction, developed, the targets), so the Re 0.12 sweep counts A and B (its theta 0.10
-    and 0.20, `same_as` them) among its runs instead of calling them not run; what needs their
-    datasets (the force statistics) stays missing, not zero."""
+    moving fraction, developed, the targets), so the Re 0.12 sweep counts B (its theta 0.20,
+    `same_as` it) among its runs instead of calling it not run; what needs their datasets (the
+    force statistics) stays missing, not zero. A (theta 0.10), joined again since with its
+    dataset, comes from the stored numbers, forces and all."""
     import math
 
     from analysis.numbers import onset_intervals, with_aliases
@@ -120,13 +121,16 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
     kept = stored_numbers(tmp_path, set())
     b = kept["B"]
     assert b["solids_flow_rate"] == float(runs["B"]["solids_flow_rate"]) and b["developed"] is True
-    assert kept["A"]["developed"] is False and kept["A"]["not_developed_because"] == runs["A"]["not_developed_because"]
+    assert b["not_developed_because"] == runs["B"]["not_developed_because"]
+    assert kept["B2"]["solids_flow_rate"] == float(runs["B2"]["solids_flow_rate"])
     assert (b["theta_target"], b["Re_target"]) == (0.20, 0.12)
     assert math.isnan(b.get("P_Fz_gt_1", math.nan))
     # the stored file's own numbers win over the row's
-    assert "P_Fz_gt_1" in kept["C"]
+    assert "P_Fz_gt_1" in kept["C"] and "P_Fz_gt_1" in kept["A"]
     sweep = onset_intervals(with_aliases(kept))[(0.12, 4.0)]
-    # counted among the sweep's runs: B (0.20, developed) in its onset, A (0.10) left out as not developed
+    # counted among the sweep's runs: B (0.20) and A (0.10), both developed, in its onset;
+    # theta 0.15 left out as not developed
     assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["all_cases"])
-    assert "S_Re0p12_rr4_th0p2" in sweep["cases"] and "S_Re0p12_rr4_th0p1" in sweep["undeveloped"]
+    assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["cases"])
+    assert "S_Re0p12_rr4_th0p15" in sweep["undeveloped"]
     assert not {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} & set(sweep.get("missing", []))
