@@ -49,7 +49,7 @@ def _cell_row(c, n, out):
 
 
 @njit(cache=True)
-def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj):
+def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cxyz, cnt, pi, pj):
     """Every candidate pair i < j (not both fixed) closer than sqrt(c2), counted under both
     spheres in cnt[i + 1], cnt[j + 1] and, while they fit, written to pi, pj. Returns the
     number of pairs, or -1 if pi, pj were too small (an empty pi: count only)."""
@@ -59,10 +59,9 @@ def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj):
     count_only = cap == 0
     m = 0
     for i in range(x.shape[0]):
-        c = cell[i]
-        cx = c % ncx
-        cy = (c // ncx) % ncy
-        cz = c // (ncx * ncy)
+        cx = cxyz[i, 0]
+        cy = cxyz[i, 1]
+        cz = cxyz[i, 2]
         nxs = _cell_row(cx, ncx, xs)
         nys = _cell_row(cy, ncy, ys)
         for z2 in range(max(0, cz - 1), min(ncz, cz + 2)):
@@ -85,10 +84,10 @@ def _pairs(x, fixed, c2, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj):
 
 
 @njit(cache=True)
-def _grid(x, cutoff, Lx, Ly, cell, cxyz):
+def _grid(x, cutoff, Lx, Ly, cxyz):
     """The cell list's grid for a cutoff (cells at least the cutoff wide, periodic in x and y, from
-    the lowest centre up in z), every centre's cell into `cell` and its three indices into `cxyz`
-    (n, 3); returns (ncx, ncy, ncz)."""
+    the lowest centre up in z) and every centre's cell, as its three indices, into `cxyz` (n, 3);
+    returns (ncx, ncy, ncz)."""
     ncx = max(1, int(Lx // cutoff))
     ncy = max(1, int(Ly // cutoff))
     zmin = x[:, 2].min()
@@ -102,7 +101,6 @@ def _grid(x, cutoff, Lx, Ly, cell, cxyz):
         cx = int(xi / Lx * ncx) % ncx
         cy = int(yi / Ly * ncy) % ncy
         cz = min(ncz - 1, int((x[i, 2] - zmin) // cutoff))
-        cell[i] = (cz * ncy + cy) * ncx + cx
         cxyz[i, 0] = cx
         cxyz[i, 1] = cy
         cxyz[i, 2] = cz
@@ -131,13 +129,14 @@ def build_neighbours(x, fixed, cutoff, Lx, Ly):
     """Candidate pairs (i < j, not both fixed) with centre distance < cutoff, from a cell list
     periodic in x and y. Returns CSR (start, partners) listing each pair under both spheres."""
     n = x.shape[0]
-    cell = np.empty(n, dtype=np.int64)
-    ncx, ncy, ncz = _grid(x, cutoff, Lx, Ly, cell, np.empty((n, 3), dtype=np.int64))
+    cxyz = np.empty((n, 3), dtype=np.int64)
+    ncx, ncy, ncz = _grid(x, cutoff, Lx, Ly, cxyz)
     head = -np.ones(ncx * ncy * ncz, dtype=np.int64)
     nxt = -np.ones(n, dtype=np.int64)
     for i in range(n):
-        nxt[i] = head[cell[i]]
-        head[cell[i]] = i
+        c = (cxyz[i, 2] * ncy + cxyz[i, 1]) * ncx + cxyz[i, 0]
+        nxt[i] = head[c]
+        head[c] = i
     # candidates are stored in buffers sized for any hard-sphere packing within 2.5a (they are
     # never grown inside the loop: a growable buffer there costs reference counting on every
     # candidate); a larger cutoff that overflows them is counted first and then filled
@@ -145,14 +144,14 @@ def build_neighbours(x, fixed, cutoff, Lx, Ly):
     cap = 64 * n + 16
     pi = np.empty(cap, dtype=np.int64)
     pj = np.empty(cap, dtype=np.int64)
-    m = _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj)
+    m = _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cxyz, cnt, pi, pj)
     if m < 0:
         cnt[:] = 0
-        m = _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi[:0], pj[:0])
+        m = _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cxyz, cnt, pi[:0], pj[:0])
         pi = np.empty(m, dtype=np.int64)
         pj = np.empty(m, dtype=np.int64)
         cnt[:] = 0
-        _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cell, cnt, pi, pj)
+        _pairs(x, fixed, cutoff * cutoff, Lx, Ly, ncx, ncy, ncz, head, nxt, cxyz, cnt, pi, pj)
     return _csr(n, pi, pj, m, cnt)
 
 
@@ -209,7 +208,7 @@ def _from_kept(x, cutoff, Lx, Ly, first, js):
     list runs), so the result is build_neighbours' to the bit."""
     n = x.shape[0]
     cxyz = np.empty((n, 3), dtype=np.int64)
-    ncx, ncy, ncz = _grid(x, cutoff, Lx, Ly, np.empty(n, dtype=np.int64), cxyz)
+    ncx, ncy, ncz = _grid(x, cutoff, Lx, Ly, cxyz)
     c2 = cutoff * cutoff
     cnt = np.zeros(n + 1, dtype=np.int64)
     pi = np.empty(js.shape[0], dtype=np.int64)

@@ -43,9 +43,8 @@ def test_the_kept_list_gives_every_pair_in_the_fresh_lists_order():
     x, fixed = _gas(rng)
     cutoff, skin = 2.2 * A, 0.3 * A
     kept = KeptPairs(cutoff, skin, BOX[0], BOX[1])
-    cells = np.empty(len(x), dtype=np.int64)
-    cxyz = np.empty((len(x), 3), dtype=np.int64)
-    _grid(x, cutoff, BOX[0], BOX[1], cells, cxyz)
+    cells = np.empty((len(x), 3), dtype=np.int64)
+    _grid(x, cutoff, BOX[0], BOX[1], cells)
     changed = 0
     for _ in range(300):
         x[~fixed] += 0.02 * rng.normal(size=(int((~fixed).sum()), 3))
@@ -58,8 +57,8 @@ def test_the_kept_list_gives_every_pair_in_the_fresh_lists_order():
         for i in range(len(x)):
             assert sorted(partners[start[i]:start[i + 1]]) == list(np.flatnonzero(near[i]))
         before = cells.copy()
-        _grid(x, cutoff, BOX[0], BOX[1], cells, cxyz)
-        changed += int((cells != before).sum())
+        _grid(x, cutoff, BOX[0], BOX[1], cells)
+        changed += int((cells != before).any(axis=1).sum())
     assert kept.builds >= 5 and changed >= 50  # the walk took both paths, many times
     assert kept.builds < 150  # and the list was kept across most steps
 
