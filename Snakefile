@@ -170,8 +170,9 @@ rule numbers:
 rule steady:
     # the compact results of a rung's runs (analysis/steady.py): numbers, runs with their
     # stationarity, time series, profiles and case B's bed in motion; book/measured/steady/ holds
-    # those of the stationary rung:  snakemake -c 2 steady --config profile=steady 'cases=[B,B2]';
-    # with steady_keep=DIR the runs of DIR whose datasets are not among these stay as DIR has them
+    # those of the stationary rungs:  snakemake -c 2 steady --config profile=steady 'cases=[B,B2]';
+    # with steady_keep=DIR the runs of DIR whose datasets are not among these (other cases, or
+    # other profiles' runs) stay as DIR has them
     input:
         datasets=expand(R + "/{profile}/cases/{run}.nc", profile=PROFILE, run=NUMBER_CASES),
         src=ANALYSIS_SRC + ["analysis/figures/motion.py"],

@@ -1,6 +1,6 @@
 """python -m analysis case DATASET -o NUMBERS.json | numbers JSON... -o numbers.csv [--costs costs.csv]
 | trade VARIANT=DATASET... -o trade.csv --figure trade.png --series kstar.csv
-| steady CASE=DATASET... -o DIR [--machine TEXT] [--animation] [--keep DIR]"""
+| steady CASE=DATASET... -o DIR [--machine TEXT] [--motion CASE...] [--animation] [--keep DIR]"""
 import argparse
 import sys
 
@@ -31,7 +31,9 @@ def main(argv=None) -> int:
     st.add_argument("inputs", nargs="+", metavar="CASE=DATASET")
     st.add_argument("-o", "--output", required=True, help="folder (book/measured/steady/ holds the stored one)")
     st.add_argument("--machine", help="the machine, for datasets that do not record it")
-    st.add_argument("--animation", action="store_true", help="also draw case B's bed in motion (motion_B.gif)")
+    st.add_argument("--motion", nargs="*", default=["B"], metavar="CASE",
+                    help="the cases whose bed in motion is stored (motion_<profile>_<case>.npz; default B)")
+    st.add_argument("--animation", action="store_true", help="also draw them (motion_<profile>_<case>.gif)")
     st.add_argument("--keep", metavar="DIR", help="a folder of this command whose runs not given here stay as it has them")
     args = p.parse_args(argv)
     if args.command == "trade":
@@ -77,12 +79,9 @@ def _steady(args) -> int:
         name, path = spec.split("=", 1)
         with xr.open_dataset(path) as ds:
             data[name] = require(ds.load(), what=path)
-    for path in write_steady(data, Path(args.output), args.machine, keep=args.keep):
+    for path in write_steady(data, Path(args.output), args.machine, motion_cases=args.motion, keep=args.keep,
+                             animation=args.animation):
         print(f"wrote {path}")
-    if args.animation and (Path(args.output) / "motion_B.npz").exists():
-        from .figures.motion import animate
-
-        print(f"wrote {animate(Path(args.output) / 'motion_B.npz', Path(args.output) / 'motion_B.gif')}")
     return 0
 
 

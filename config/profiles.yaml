@@ -129,6 +129,9 @@ profiles:
     ibm: {iterations: 1, scaling: row_sum, fraction: 0.9}
     mach_max: 0.35
     lubrication_delta_min: 1.2
+    # steady's tolerances are the paper's realization spread plus 2 of the run's own standard
+    # errors: nothing in them is a = 3's, so they judge a = 4 alike (book/measured/steady holds both)
+    judged_as: steady
   paper:
     description: the paper's settings (a = 6, nu = 0.1, 20a x 10a x 20a, to 300/gamma0, averages from 100/gamma0)
     a: 6.0

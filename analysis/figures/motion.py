@@ -1,5 +1,5 @@
 """The bed in motion over its averaging window: an animation (GIF) from the sphere centres and
-speeds stored in book/measured/steady/motion_<case>.npz (analysis/steady.py::motion_frames).
+speeds stored in book/measured/steady/motion_<profile>_<case>.npz (analysis/steady.py::motion_frames).
 Top view (x-y, drawn from the lowest sphere up) and side view (x-z, drawn from the back), each
 sphere to scale and coloured by its speed in Fig. 3's four classes ("red: |u_p| >= 0.1 gamma0 a;
 yellow: 0.1 gamma0 a > |u_p| >= 0.01 gamma0 a; green: ... >= 0.001 gamma0 a; blue: below").

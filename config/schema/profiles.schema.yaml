@@ -44,6 +44,14 @@ properties:
         dtype: {$ref: "scene.schema.yaml#/properties/fluid/properties/dtype"}
         ibm: {$ref: "scene.schema.yaml#/properties/particles/properties/ibm"}
         mach_max: {$ref: "scene.schema.yaml#/properties/limits/properties/mach_max"}
+        judged_as:
+          type: string
+          minLength: 1
+          description: >
+            the profile whose tolerances (config/tolerances.yaml) judge this one's numbers, where
+            they are measured quantities that do not depend on the rung (the paper's spread
+            between realizations plus our own standard errors); the known disagreements stay this
+            profile's own
         lubrication_delta_min:
           type: number
           exclusiveMinimum: 0

@@ -12,10 +12,18 @@ from __future__ import annotations
 
 import math
 
+from solver.config.catalogue import load_profiles
 from solver.config.schema import validated_file
 from tests.conftest import ROOT
 
 TOL = validated_file(ROOT / "config" / "tolerances.yaml", "tolerances.schema.yaml")
+# a profile whose numbers another profile's tolerances judge (config/profiles.yaml: judged_as)
+JUDGED_AS = {name: p["judged_as"] for name, p in load_profiles().items() if p.get("judged_as")}
+
+
+def tolerance_profile(profile: str) -> str:
+    """The profile whose tolerances judge `profile`'s numbers: its judged_as, else itself."""
+    return JUDGED_AS.get(profile, profile)
 
 
 class Unsupported(Exception):
@@ -31,12 +39,12 @@ def value(text) -> float:
 def judge(row: dict, profile: str, tolerances: dict = TOL) -> tuple[bool, str]:
     """(passes, what was compared); raises Unsupported where the profile's tolerance is null, or
     where none was measured for the profile (quick_a4, long: one case run each so far, too few
-    to set a tolerance from)."""
+    to set a tolerance from). A profile with a judged_as is judged by that profile's tolerances."""
     q = row["quantity"]
     t = tolerances[q]
-    if profile not in t:
+    if tolerance_profile(profile) not in t:
         raise Unsupported(f"{q} at {profile}: no tolerance measured for this profile (config/tolerances.yaml)")
-    tol = t[profile]
+    tol = t[tolerance_profile(profile)]
     if tol is None:
         raise Unsupported(f"{q} at {profile}: {t.get('unsupported', 'not supported at this profile')}")
     ours, paper = value(row["ours"]), value(row["paper"])

@@ -65,3 +65,17 @@ def test_a_noisy_run_widens_a_stationary_tolerance_but_never_past_a_doubled_numb
     assert judge({**row, "ours": 1.3 * paper, "ours_stderr": 0.1 * paper}, "steady")[0]
     assert not judge({**row, "ours": 1.3 * paper, "ours_stderr": float("nan")}, "steady")[0]
     assert not judge({**row, "ours": 2.0 * paper, "ours_stderr": 10 * paper}, "steady")[0]
+
+
+def test_a_profile_judged_as_another_gets_its_verdicts_and_keeps_its_own_disagreements():
+    """steady_a4 (config/profiles.yaml: judged_as steady) is judged by steady's tolerances: the
+    same verdicts on the same numbers, noisy or not; a profile without one judges by its own."""
+    from tests.regeneration.judge import JUDGED_AS, tolerance_profile
+
+    assert JUDGED_AS.get("steady_a4") == "steady" and tolerance_profile("long") == "long"
+    row = next(r for r in ROWS if (r["quantity"], r["case"]) == ("k_star_mean", "B"))
+    paper = float(row["paper"])
+    for ours, se in ((1.3 * paper, 0.1 * paper), (1.3 * paper, float("nan")), (2.0 * paper, 10 * paper), (paper, 0.0)):
+        case = {**row, "ours": ours, "ours_stderr": se}
+        assert judge(case, "steady_a4")[0] == judge(case, "steady")[0]
+    assert not judge({**row, "ours": 0.0}, "steady_a4")[0]

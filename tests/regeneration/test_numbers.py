@@ -5,8 +5,10 @@ named on the command line (with its reason).
     python -m pytest tests/regeneration --results results/quick --profile quick
     python -m pytest tests/regeneration --results book/measured/steady --profile steady
 
-Without --results they judge the stored stationary rung, book/measured/steady/ at the profile
-steady (the default suite runs them there). A row is judged when the profile supports it (its
+Without --results they judge the stored stationary rungs, book/measured/steady/, at every profile
+it holds runs of (steady, steady_a4; the default suite runs them there); a profile with a
+`judged_as` in config/profiles.yaml (steady_a4) is judged by that profile's tolerances, its known
+disagreements its own. A row is judged when the profile supports it (its
 tolerance is not null) and the folder holds every run it needs (numbers.csv `needs`, against
 runs.csv or the per-case analysis of a workflow run): then a missing number fails, and a number
 config/tolerances.yaml lists under `disagrees` for the profile and case is a strict expected
@@ -20,9 +22,9 @@ import pytest
 import yaml
 
 from tests.conftest import ROOT
-from tests.regeneration.judge import TOL, judge, value
+from tests.regeneration.judge import JUDGED_AS, TOL, judge, tolerance_profile, value
 
-STORED = (ROOT / "book" / "measured" / "steady", "steady")
+STORED = ROOT / "book" / "measured" / "steady"
 
 
 def _read(path: Path) -> list[dict]:
@@ -30,21 +32,25 @@ def _read(path: Path) -> list[dict]:
         return list(csv.DictReader(fh))
 
 
-def folder_and_profile(config) -> tuple[Path, str]:
+def folder_and_profiles(config) -> tuple[Path, list[str]]:
+    """The folder judged and the profiles it is judged at: --results at --profile, or without
+    them the stored stationary folder at every profile it holds runs of (runs.csv)."""
     res, prof = config.getoption("--results"), config.getoption("--profile")
     if res is None:
-        return STORED if prof is None else (STORED[0], prof)
+        held = sorted({r["profile"] for r in _read(STORED / "runs.csv")}) if (STORED / "runs.csv").exists() else []
+        return STORED, [prof] if prof is not None else (held or ["steady"])
     if prof is None:
         raise pytest.UsageError("--results needs --profile: the profile whose tolerances judge it (config/tolerances.yaml)")
-    return Path(res), prof
+    return Path(res), [prof]
 
 
-def runs_in(folder: Path) -> set[str]:
-    """The catalogue's cases the folder holds: runs.csv's (a stationary folder), else the per-case
-    analysis files of a workflow run (results/<profile>/analysis/*.json), with every case that is
-    `same_as` one of them."""
+def runs_in(folder: Path, profile: str) -> set[str]:
+    """The catalogue's cases the folder holds at `profile`: runs.csv's rows of that profile (a
+    stationary folder, which may hold several profiles' runs), else the per-case analysis files
+    of a workflow run (results/<profile>/analysis/*.json), with every case that is `same_as` one
+    of them."""
     if (folder / "runs.csv").exists():
-        runs = {r["case"] for r in _read(folder / "runs.csv")}
+        runs = {r["case"] for r in _read(folder / "runs.csv") if r.get("profile", profile) == profile}
     else:
         runs = {p.stem for p in (folder / "analysis").glob("*.json")}
     cases = yaml.safe_load((ROOT / "config" / "cases.yaml").read_text())["cases"]
@@ -52,10 +58,14 @@ def runs_in(folder: Path) -> set[str]:
 
 
 def select(rows: list[dict], profile: str, runs: set[str]) -> tuple[list[dict], list[dict]]:
-    """(rows judged, rows left out): judged when supported at the profile and all its runs held."""
+    """(rows judged, rows left out) of the rows at `profile` (a stationary folder's numbers.csv
+    says each row's profile; a workflow run's is all of one): judged when supported at the
+    profile and all its runs held."""
     judged, left = [], []
     for r in rows:
-        supported = TOL.get(r["quantity"], {}).get(profile) is not None
+        if r.get("profile", profile) != profile:
+            continue
+        supported = TOL.get(r["quantity"], {}).get(tolerance_profile(profile)) is not None
         (judged if supported and set((r.get("needs") or r["case"]).split()) <= runs else left).append(r)
     return judged, left
 
@@ -63,27 +73,31 @@ def select(rows: list[dict], profile: str, runs: set[str]) -> tuple[list[dict], 
 def pytest_generate_tests(metafunc):
     if "row" not in metafunc.fixturenames:
         return
-    folder, profile = folder_and_profile(metafunc.config)
+    folder, profiles = folder_and_profiles(metafunc.config)
     rows = _read(folder / "numbers.csv") if (folder / "numbers.csv").exists() else []
-    judged, _ = select(rows, profile, runs_in(folder)) if rows else ([], [])
-    metafunc.parametrize("row", judged, ids=[f"{r['quantity']}-{r['case']}" for r in judged])
+    judged = [(p, r) for p in profiles for r in select(rows, p, runs_in(folder, p))[0]] if rows else []
+    metafunc.parametrize("profile,row", judged, ids=[f"{r['quantity']}-{r['case']}-{p}" for p, r in judged])
 
 
 def test_the_folder_has_numbers_and_the_profile_tolerances(request):
-    folder, profile = folder_and_profile(request.config)
+    folder, profiles = folder_and_profiles(request.config)
     assert (folder / "numbers.csv").exists(), f"{folder}: no numbers.csv (snakemake numbers / steady)"
-    assert any(profile in t for t in TOL.values()), f"no tolerances for profile {profile!r} in config/tolerances.yaml"
+    for profile in profiles:
+        assert any(tolerance_profile(profile) in t for t in TOL.values()), \
+            f"no tolerances for profile {profile!r} in config/tolerances.yaml"
 
 
 def test_rows_left_out(request):
     """What the folder cannot be judged on, said: the rows whose runs it does not hold or that the
-    profile does not support (never counted as passes)."""
-    folder, profile = folder_and_profile(request.config)
+    profile does not support (never counted as passes); at every profile, some row is judged."""
+    folder, profiles = folder_and_profiles(request.config)
     if not (folder / "numbers.csv").exists():
         pytest.fail(f"{folder}: no numbers.csv")
-    judged, left = select(_read(folder / "numbers.csv"), profile, runs_in(folder))
-    assert judged, f"{folder} at {profile}: no row can be judged"
-    print(f"{len(judged)} rows judged, {len(left)} left out: " + ", ".join(f"{r['quantity']}-{r['case']}" for r in left))
+    for profile in profiles:
+        judged, left = select(_read(folder / "numbers.csv"), profile, runs_in(folder, profile))
+        assert judged, f"{folder} at {profile}: no row can be judged"
+        print(f"{profile}: {len(judged)} rows judged, {len(left)} left out: "
+              + ", ".join(f"{r['quantity']}-{r['case']}" for r in left))
 
 
 def test_every_published_quantity_has_a_tolerance():
@@ -104,8 +118,15 @@ def test_every_published_quantity_has_a_tolerance():
         assert t["paper"] is not None, f"{q}: the paper's own settings must support every number"
 
 
-def test_number_matches_the_paper(row, request):
-    _, profile = folder_and_profile(request.config)
+def test_a_profile_judged_as_another_names_one_with_tolerances():
+    """judged_as (config/profiles.yaml) borrows measured tolerances: the profile it names has them."""
+    assert JUDGED_AS, "no profile is judged as another (steady_a4 by steady's tolerances)"
+    for profile, base in JUDGED_AS.items():
+        assert base not in JUDGED_AS, f"{profile}: judged as {base}, itself judged as another"
+        assert all(base in t for t in TOL.values()), f"{profile}: judged as {base}, which lacks tolerances"
+
+
+def test_number_matches_the_paper(profile, row, request):
     known = TOL[row["quantity"]].get("disagrees", {}).get(profile, {}).get(row["case"])
     if known:
         request.applymarker(pytest.mark.xfail(strict=True, reason=f"measured: {known}"))

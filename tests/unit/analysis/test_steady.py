@@ -18,13 +18,20 @@ def _read(path):
         return list(csv.DictReader(fh))
 
 
-def _new_run(case):
+def _new_run(case, profile="steady"):
     """Tables of one new run, in the folder's columns, its values recognisable."""
     old = {n: _read(STORED / f"{n}.csv") for n in ("runs", "series", "profiles")}
-    tables = {n: [{**rows[0], "case": case}] for n, rows in old.items()}
+    tables = {n: [{**rows[0], "case": case, "profile": profile}] for n, rows in old.items()}
     tables["runs"][0]["steps"] = 12345.0
-    tables["numbers"] = numbers_table({case: {"solids_flow_rate": 0.03, "developed": True}})
+    tables["numbers"] = [_with_profile(r, profile)
+                         for r in numbers_table({case: {"solids_flow_rate": 0.03, "developed": True}})]
     return tables
+
+
+def _with_profile(row, profile):
+    """A numbers_table row in the folder's columns (its profile after its case)."""
+    head = {"quantity": row["quantity"], "case": row["case"], "profile": profile}
+    return {**head, **{k: v for k, v in row.items() if k not in head}}
 
 
 def _folder_without(case, into):
@@ -44,8 +51,8 @@ def test_a_new_run_joins_the_stored_ones_which_stay_byte_for_byte(tmp_path):
     stored = {n: _read(folder / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
     have = {r["case"] for r in stored["runs"]}
     assert "B" in have and "B_plus" not in have  # the folder before B+ joined; the test adds B+
-    out = kept_rows(folder, _new_run("B_plus"), made={"B_plus"})
-    assert out["cases"] == have
+    out = kept_rows(folder, _new_run("B_plus"), made={"B_plus"}, profile="steady")
+    assert out["kept"] == {("steady", c) for c in have}
     for name in ("runs", "series", "profiles"):
         assert out[name][:len(stored[name])] == stored[name]  # the kept rows, as text
         assert [r["case"] for r in out[name][len(stored[name]):]] == ["B_plus"]
@@ -58,8 +65,8 @@ def test_a_new_run_joins_the_stored_ones_which_stay_byte_for_byte(tmp_path):
 
 def test_a_run_made_again_replaces_its_stored_rows():
     stored = {r["case"] for r in _read(STORED / "runs.csv")}
-    out = kept_rows(STORED, _new_run("B"), made={"B"})
-    assert out["cases"] == stored - {"B"}
+    out = kept_rows(STORED, _new_run("B"), made={"B"}, profile="steady")
+    assert out["kept"] == {("steady", c) for c in stored - {"B"}}
     assert [r["case"] for r in out["runs"] if r["case"] == "B"] == ["B"] and out["runs"][-1]["steps"] == 12345.0
     # B's stored flux (0.0203) gives way to the new run's
     assert [r["ours"] for r in out["numbers"] if (r["quantity"], r["case"]) == ("solids_flow_rate", "B")] == [0.03]
@@ -72,7 +79,7 @@ def test_a_folder_in_other_columns_is_refused(tmp_path):
     runs[0] = runs[0].replace("wall_time_s", "wall_s")
     (tmp_path / "runs.csv").write_text("\n".join(runs) + "\n")
     with pytest.raises(ValueError, match="runs.csv: its columns are not today's"):
-        kept_rows(tmp_path, _new_run("B_plus"), made={"B_plus"})
+        kept_rows(tmp_path, _new_run("B_plus"), made={"B_plus"}, profile="steady")
 
 
 def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_path):
@@ -84,17 +91,17 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
 
     for p in STORED.glob("*.csv"):
         shutil.copy(p, tmp_path / p.name)
-    assert set(stored_numbers(tmp_path, {"B_plus"})) == {r["case"] for r in _read(STORED / "runs.csv")} - {"B_plus"}
+    assert set(stored_numbers(tmp_path, {"B_plus"}, "steady")) == {r["case"] for r in _read(STORED / "runs.csv")} - {"B_plus"}
     c = {"theta_target": 0.42, "Re_target": 0.12, "developed": True, "P_Fz_gt_1": 0.0995, "P_Fx_gt_1": 0.393,
          "k_star_mean": float("nan"), "solids_flow_rate": 0.0813, "solids_flow_rate_stderr": 0.0084}
-    write_numbers({"C": c}, tmp_path / NUMBERS_FILE)
-    kept = stored_numbers(tmp_path, {"B_plus"})
+    write_numbers({"steady": {"C": c}}, tmp_path / NUMBERS_FILE)
+    kept = stored_numbers(tmp_path, {"B_plus"}, "steady")
     assert kept["C"]["P_Fz_gt_1"] == 0.0995 and kept["C"]["k_star_mean"] != kept["C"]["k_star_mean"]  # NaN back
-    assert "C" not in stored_numbers(tmp_path, {"C"})  # a run made again: its stored numbers give way
+    assert "C" not in stored_numbers(tmp_path, {"C"}, "steady")  # a run made again: its stored numbers give way
     new = {"B_plus": {"solids_flow_rate": 0.03, "developed": True}}
     tables = _new_run("B_plus")
-    tables["numbers"] = numbers_table({**kept, **new})
-    out = kept_rows(tmp_path, tables, made={"B_plus"})
+    tables["numbers"] = [_with_profile(r, "steady") for r in numbers_table({**kept, **new})]
+    out = kept_rows(tmp_path, tables, made={"B_plus"}, profile="steady")
     rows = {r["quantity"]: r for r in out["numbers"] if r["case"].startswith("sweep Re 0.12")}
     assert rows["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] == 0.0995
     assert rows["P_Fx_gt_1_min_theta_ge_0p1"]["ours"] == 0.393
@@ -118,7 +125,7 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
     for p in list(STORED.glob("*.csv")) + [STORED / NUMBERS_FILE]:
         shutil.copy(p, tmp_path / p.name)
     runs = {r["case"]: r for r in _read(STORED / "runs.csv")}
-    kept = stored_numbers(tmp_path, set())
+    kept = stored_numbers(tmp_path, set(), "steady")
     b = kept["B"]
     assert b["solids_flow_rate"] == float(runs["B"]["solids_flow_rate"]) and b["developed"] is True
     assert b["not_developed_because"] == runs["B"]["not_developed_because"]
@@ -134,3 +141,55 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
     assert {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} <= set(sweep["cases"])
     assert "S_Re0p12_rr4_th0p15" in sweep["undeveloped"]
     assert not {"S_Re0p12_rr4_th0p1", "S_Re0p12_rr4_th0p2"} & set(sweep.get("missing", []))
+
+
+def test_the_same_case_at_another_profile_is_another_run(tmp_path):
+    """B at steady_a4 (a = 4) joins a folder that holds B at steady (a = 3): both stay, the
+    steady rows byte for byte; this profile's numbers are made from its own runs only (B's a = 3
+    numbers are not an a = 4 run's: stored_numbers at steady_a4 finds none); and a later join at
+    steady leaves the steady_a4 rows as they are."""
+    from analysis.steady import NUMBERS_FILE, stored_numbers
+
+    for p in list(STORED.glob("*.csv")) + [STORED / NUMBERS_FILE]:
+        shutil.copy(p, tmp_path / p.name)
+    stored = {n: _read(STORED / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
+    assert stored_numbers(tmp_path, set(), "steady_a4") == {}
+    out = kept_rows(tmp_path, _new_run("B", "steady_a4"), made={"B"}, profile="steady_a4")
+    assert ("steady", "B") in out["kept"]
+    for name in ("runs", "series", "profiles", "numbers"):
+        assert [r for r in out[name] if r["profile"] == "steady"] == stored[name]
+    a4 = [r for r in out["runs"] if r["profile"] == "steady_a4"]
+    assert [(r["case"], r["steps"]) for r in a4] == [("B", 12345.0)]
+    flux = {(r["profile"], r["case"]): r["ours"] for r in out["numbers"] if r["quantity"] == "solids_flow_rate"}
+    assert flux[("steady_a4", "B")] == 0.03 and flux[("steady", "B")] == next(
+        r["ours"] for r in stored["numbers"] if (r["quantity"], r["case"]) == ("solids_flow_rate", "B"))
+    # the folder as that join left it, then B at steady made again: the a = 4 rows stay
+    for name, rows in out.items():
+        if name != "kept":
+            with open(tmp_path / f"{name}.csv", "w", newline="") as fh:
+                w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+                w.writeheader()
+                w.writerows(rows)
+    again = kept_rows(tmp_path, _new_run("B", "steady"), made={"B"}, profile="steady")
+    for name in ("runs", "series", "profiles", "numbers"):
+        assert [r for r in again[name] if r["profile"] == "steady_a4"] == \
+            [{k: "" if v is None else str(v) for k, v in r.items()} for r in out[name] if r["profile"] == "steady_a4"]
+
+
+def test_a_folder_of_runs_not_keyed_by_profile_is_refused(tmp_path):
+    """A folder written before runs were keyed by profile (no profile column beside the case,
+    case_numbers.json by case alone) cannot be joined: its rows would be taken for any profile's."""
+    from analysis.steady import NUMBERS_FILE, stored_numbers, write_numbers
+
+    for p in STORED.glob("*.csv"):
+        shutil.copy(p, tmp_path / p.name)
+    rows = _read(STORED / "series.csv")
+    with open(tmp_path / "series.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=[k for k in rows[0] if k != "profile"])
+        w.writeheader()
+        w.writerows({k: v for k, v in r.items() if k != "profile"} for r in rows[:3])
+    with pytest.raises(ValueError, match="series.csv: its columns are not today's"):
+        kept_rows(tmp_path, _new_run("B_plus"), made={"B_plus"}, profile="steady")
+    write_numbers({"C": {"case": "C", "solids_flow_rate": 0.08}}, tmp_path / NUMBERS_FILE)
+    with pytest.raises(ValueError, match="not keyed by profile"):
+        stored_numbers(tmp_path, set(), "steady")
