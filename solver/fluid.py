@@ -66,8 +66,8 @@ class Fluid:
             self.force_mode = "uniform" if np.any(self.g != 0) else "none"
             self.field = self.backend.zeros((3, 1, 1, 1))
         q_shape = (19, self.nz, self.ny, self.nx)
-        self.h = self.backend.empty(q_shape, self.dtype)
-        self.h_next = self.backend.empty(q_shape, self.dtype)
+        self.h = self.backend.lattice(q_shape, self.dtype)
+        self.h_next = self.backend.lattice(q_shape, self.dtype)
         self._kernel = self.backend.stream_collide(self.shape, self.force_mode, self.dtype,
                                                    self.omega_p, self.omega_m)
         self._rho = None

@@ -13,6 +13,7 @@ import numpy as np
 from . import fluid as F
 from . import memory, reduce
 from .codegen import stream_collide_kernel
+from .lattice import flat, lattice
 from .forcing import BlockForcing
 from .points import CpuPoints
 
@@ -32,6 +33,10 @@ class CpuBackend:
     def zeros(self, shape, dtype=np.float64):
         return np.zeros(shape, dtype=dtype)
 
+    def lattice(self, shape, dtype=np.float64):
+        """An uninitialised population array (nq, nz, ny, nx), its planes a page-multiple apart (lattice.py)."""
+        return lattice(shape, dtype)
+
     def to_device(self, a, dtype=np.float64):
         return np.ascontiguousarray(a, dtype=dtype)
 
@@ -49,7 +54,11 @@ class CpuBackend:
 
     # ---------------------------------------------------------------- fluid
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):
-        return stream_collide_kernel(shape, force, dtype, omega_p, omega_m)
+        kernel = stream_collide_kernel(shape, force, dtype, omega_p, omega_m)
+
+        def step(h_in, h_out, z_periodic, uwall, g, field):
+            kernel(h_in, flat(h_out), z_periodic, uwall, g, field)
+        return step
 
     def moments(self, h, z_periodic, uwall, g, use_field, field, rho, u):
         F.moments(h, z_periodic, uwall, g, use_field, field, rho, u)
@@ -61,10 +70,12 @@ class CpuBackend:
         return reduce.stability(rho, u, umax)
 
     def total(self, h) -> float:
-        return reduce.total(h)
+        # numpy's pairwise sum follows the memory layout: summed as one contiguous array, the
+        # total is the one an unpadded lattice gives, to the bit
+        return reduce.total(np.ascontiguousarray(h))
 
     def sample(self, h, rho, u, solid) -> dict:
-        return reduce.sample(h, rho, u, solid)
+        return reduce.sample(np.ascontiguousarray(h), rho, u, solid)
 
     def y_plane(self, rho, u, j):
         return reduce.y_plane(rho, u, j)

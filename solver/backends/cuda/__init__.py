@@ -40,6 +40,11 @@ class CudaBackend:
     def zeros(self, shape, dtype=np.float64):
         return cuda.to_device(np.zeros(shape, dtype=dtype))
 
+    def lattice(self, shape, dtype=np.float64):
+        """An uninitialised population array (nq, nz, ny, nx): a plain device array (the CPU's page
+        padding is against a CPU core's store-to-load address check)."""
+        return cuda.device_array(shape, dtype=dtype)
+
     def to_device(self, a, dtype=np.float64):
         return cuda.to_device(np.ascontiguousarray(a, dtype=dtype))
 

@@ -8,7 +8,8 @@ CPU in tests/cuda_sim."""
 import numpy as np
 import pytest
 
-from solver.backends.cpu import codegen
+from solver.backends.cpu import CpuBackend, codegen
+from solver.backends.cpu.lattice import lattice
 from solver.lattice import C, OPP, W
 
 
@@ -58,8 +59,9 @@ def test_generated_matches_the_textbook_step(z_periodic, force, dtype, tol):
     field = 1e-4 * rng.random((3, nz, ny, nx))
     op, om = 1 / 0.8, 1 / 1.125
     ref = trt_step(h, op, om, z_periodic, uw, g, field if force == "field" else None)
-    out = np.empty_like(h)
-    kern = codegen.stream_collide_kernel((nx, ny, nz), force, dtype, op, om)
+    # the backend's step: the kernel writes a page-padded lattice (solver/backends/cpu/lattice.py)
+    out = lattice((19, nz, ny, nx), dtype)
+    kern = CpuBackend().stream_collide((nx, ny, nz), force, dtype, op, om)
     kern(h, out, z_periodic, uw, g, field if force == "field" else np.zeros((3, 1, 1, 1)))
     assert np.abs(out.astype(float) - ref).max() < tol
     # the oracle sees what the kernel must: a wrong wall term or sign shows at this size
