@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import json
 import shutil
+from operator import itemgetter
 from pathlib import Path
 
 import numpy as np
@@ -116,14 +117,13 @@ def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None
     per_case = {name: case_numbers(ds) for name, ds in datasets.items()}
     if keep is not None:
         per_case = {**stored_numbers(Path(keep), set(datasets), profile), **per_case}
-    numbers = [{**r, "profile": profile} for r in numbers_table(per_case)] if datasets else []
-    tables = {"numbers": [_profile_second(r) for r in numbers],
+    tables = {"numbers": [with_profile(r, profile) for r in numbers_table(per_case)] if datasets else [],
               "runs": [run_row(ds, per_case[n], machine) for n, ds in datasets.items()],
               "series": [r for n, ds in datasets.items() for r in series_rows(n, ds)],
               "profiles": [r for n, ds in datasets.items() for r in profile_rows(n, ds)]}
     kept = kept_rows(Path(keep), tables, set(datasets), profile) if keep is not None else {"kept": set()}
     written = [write_table(kept.get(name, rows), out / f"{name}.csv") for name, rows in tables.items()]
-    everything = {p: dict(v) for p, v in _numbers_file(Path(keep)).items() if p != profile} if keep is not None else {}
+    everything = {p: v for p, v in _numbers_file(Path(keep)).items() if p != profile} if keep is not None else {}
     if datasets:
         everything[profile] = per_case
     written.append(write_numbers(everything, out / NUMBERS_FILE))
@@ -143,10 +143,11 @@ def write_steady(datasets: dict[str, xr.Dataset], out: Path, machine: str | None
     return [Path(p) for p in written]
 
 
-def _profile_second(row: dict) -> dict:
-    """A numbers row with its profile beside its case (quantity, case, profile, ...)."""
-    head = {k: row[k] for k in ("quantity", "case", "profile")}
-    return {**head, **{k: v for k, v in row.items() if k not in head}}
+def with_profile(row: dict, profile: str) -> dict:
+    """A numbers_table row in the folder's columns: its profile beside its case (quantity, case,
+    profile, ...)."""
+    return {"quantity": row["quantity"], "case": row["case"], "profile": profile,
+            **{k: v for k, v in row.items() if k not in ("quantity", "case", "profile")}}
 
 
 NUMBERS_FILE = "case_numbers.json"
@@ -226,15 +227,13 @@ def kept_rows(keep: Path, tables: dict[str, list[dict]], made: set[str], profile
             raise ValueError(f"{keep / (name + '.csv')}: its columns are not today's; make its runs again")
     runs = {(r["profile"], r["case"]) for r in old["runs"]} - {(profile, c) for c in made}
     out = {"kept": runs}
-    by_profile = lambda r: r["profile"]  # noqa: E731  (a stable sort: each profile's rows in their order)
+    by_profile = itemgetter("profile")  # a stable sort: each profile's rows in their order
     for name in ("runs", "series", "profiles"):
         out[name] = sorted([r for r in old[name] if (r["profile"], r["case"]) in runs] + tables[name], key=by_profile)
     cases = {c for p, c in runs if p == profile}
     stored = {(r["quantity"], r["case"]): r for r in old["numbers"]
               if r["profile"] == profile and set(r["needs"].split()) <= cases}
     mine = [stored.get((r["quantity"], r["case"]), r) for r in tables["numbers"]]
-    if not tables["numbers"]:  # nothing made at this profile: its rows stay as the folder has them
-        mine = [r for r in old["numbers"] if r["profile"] == profile]
     others = [r for r in old["numbers"] if r["profile"] != profile]
     out["numbers"] = sorted(others + mine, key=by_profile)
     return out

@@ -55,9 +55,15 @@ class CpuBackend:
     # ---------------------------------------------------------------- fluid
     def stream_collide(self, shape, force, dtype, omega_p, omega_m):
         kernel = stream_collide_kernel(shape, force, dtype, omega_p, omega_m)
+        views = {}  # id -> (lattice, its flat view): a fluid steps between the same two lattices
 
         def step(h_in, h_out, z_periodic, uwall, g, field):
-            kernel(h_in, flat(h_out), z_periodic, uwall, g, field)
+            v = views.get(id(h_out))
+            if v is None or v[0] is not h_out:
+                if len(views) >= 2:
+                    views.clear()
+                v = views[id(h_out)] = (h_out, flat(h_out))
+            kernel(h_in, v[1], z_periodic, uwall, g, field)
         return step
 
     def moments(self, h, z_periodic, uwall, g, use_field, field, rho, u):
@@ -70,12 +76,10 @@ class CpuBackend:
         return reduce.stability(rho, u, umax)
 
     def total(self, h) -> float:
-        # numpy's pairwise sum follows the memory layout: summed as one contiguous array, the
-        # total is the one an unpadded lattice gives, to the bit
-        return reduce.total(np.ascontiguousarray(h))
+        return reduce.total(h)
 
     def sample(self, h, rho, u, solid) -> dict:
-        return reduce.sample(np.ascontiguousarray(h), rho, u, solid)
+        return reduce.sample(h, rho, u, solid)
 
     def y_plane(self, rho, u, j):
         return reduce.y_plane(rho, u, j)

@@ -50,7 +50,5 @@ def flat(h: np.ndarray) -> np.ndarray:
     if h.strides != (stride * it, ny * nx * it, nx * it, it):
         raise ValueError(f"population array with strides {h.strides}: the CPU kernels expect a q stride of "
                          f"{stride} elements (solver/backends/cpu/lattice.py: lattice)")
-    if h.flags.c_contiguous:
-        return h.reshape(-1)
     # every element of this view lies within h's own extent (its first to its last element)
     return np.lib.stride_tricks.as_strided(h, shape=((nq - 1) * stride + nx * ny * nz,), strides=(it,))

@@ -18,8 +18,10 @@ def unstable(u0, u1, u2, r, u2max):
 
 
 def total(h) -> float:
-    """sum of h in float64 (the populations' deviation from the rest state: mass - cells)."""
-    return float(np.sum(h, dtype=np.float64))
+    """sum of h in float64 (the populations' deviation from the rest state: mass - cells), summed
+    as one contiguous array: numpy's pairwise sum follows the memory layout, so the CPU's padded
+    lattice (solver/backends/cpu/lattice.py) gives the unpadded array's total, to the bit."""
+    return float(np.sum(np.ascontiguousarray(h), dtype=np.float64))
 
 
 def residual(Us, Ustar, Uf, half_inv_rho) -> float:

@@ -7,7 +7,7 @@ import shutil
 import pytest
 
 from analysis.numbers import numbers_table
-from analysis.steady import kept_rows
+from analysis.steady import kept_rows, with_profile
 from tests.conftest import ROOT
 
 STORED = ROOT / "book" / "measured" / "steady"
@@ -23,15 +23,9 @@ def _new_run(case, profile="steady"):
     old = {n: _read(STORED / f"{n}.csv") for n in ("runs", "series", "profiles")}
     tables = {n: [{**rows[0], "case": case, "profile": profile}] for n, rows in old.items()}
     tables["runs"][0]["steps"] = 12345.0
-    tables["numbers"] = [_with_profile(r, profile)
+    tables["numbers"] = [with_profile(r, profile)
                          for r in numbers_table({case: {"solids_flow_rate": 0.03, "developed": True}})]
     return tables
-
-
-def _with_profile(row, profile):
-    """A numbers_table row in the folder's columns (its profile after its case)."""
-    head = {"quantity": row["quantity"], "case": row["case"], "profile": profile}
-    return {**head, **{k: v for k, v in row.items() if k not in head}}
 
 
 def _folder_without(case, into):
@@ -100,7 +94,7 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
     assert "C" not in stored_numbers(tmp_path, {"C"}, "steady")  # a run made again: its stored numbers give way
     new = {"B_plus": {"solids_flow_rate": 0.03, "developed": True}}
     tables = _new_run("B_plus")
-    tables["numbers"] = [_with_profile(r, "steady") for r in numbers_table({**kept, **new})]
+    tables["numbers"] = [with_profile(r, "steady") for r in numbers_table({**kept, **new})]
     out = kept_rows(tmp_path, tables, made={"B_plus"}, profile="steady")
     rows = {r["quantity"]: r for r in out["numbers"] if r["case"].startswith("sweep Re 0.12")}
     assert rows["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] == 0.0995
