@@ -40,30 +40,49 @@ def _folder_without(case, into):
     return into
 
 
+def _folder_at(profile, into):
+    """The stored folder with the runs of one profile only (its rows of every table and its
+    entry of case_numbers.json): the folder as it was before another profile's runs joined it."""
+    import json
+
+    from analysis.steady import NUMBERS_FILE, write_numbers
+
+    for n in ("runs", "series", "profiles", "numbers"):
+        rows = _read(STORED / f"{n}.csv")
+        with open(into / f"{n}.csv", "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+            w.writeheader()
+            w.writerows(r for r in rows if r["profile"] == profile)
+    write_numbers({profile: json.loads((STORED / NUMBERS_FILE).read_text())[profile]}, into / NUMBERS_FILE)
+    return into
+
+
 def test_a_new_run_joins_the_stored_ones_which_stay_byte_for_byte(tmp_path):
     folder = _folder_without("B_plus", tmp_path)
     stored = {n: _read(folder / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
-    have = {r["case"] for r in stored["runs"]}
-    assert "B" in have and "B_plus" not in have  # the folder before B+ joined; the test adds B+
+    have = {(r["profile"], r["case"]) for r in stored["runs"]}
+    assert ("steady", "B") in have and ("steady", "B_plus") not in have  # the folder before B+ joined; the test adds B+
     out = kept_rows(folder, _new_run("B_plus"), made={"B_plus"}, profile="steady")
-    assert out["kept"] == {("steady", c) for c in have}
+    assert out["kept"] == have  # every stored run, at every profile
     for name in ("runs", "series", "profiles"):
-        assert out[name][:len(stored[name])] == stored[name]  # the kept rows, as text
-        assert [r["case"] for r in out[name][len(stored[name]):]] == ["B_plus"]
-    numbers = {(r["quantity"], r["case"]): r for r in out["numbers"]}
+        # the kept rows, as text and in their order (a profile's rows together, the new one among its own)
+        assert [r for r in out[name] if r["case"] != "B_plus"] == stored[name]
+        assert [(r["profile"], r["case"]) for r in out[name] if r["case"] == "B_plus"] == [("steady", "B_plus")]
+    numbers = {(r["profile"], r["quantity"], r["case"]): r for r in out["numbers"]}
     for r in stored["numbers"]:
-        if set(r["needs"].split()) <= have:
-            assert numbers[(r["quantity"], r["case"])] == r
-    assert numbers[("solids_flow_rate", "B_plus")]["ours"] == 0.03  # the new run's, beside B's stored one
+        if {(r["profile"], c) for c in r["needs"].split()} <= have:
+            assert numbers[(r["profile"], r["quantity"], r["case"])] == r
+    assert numbers[("steady", "solids_flow_rate", "B_plus")]["ours"] == 0.03  # the new run's, beside B's stored one
 
 
 def test_a_run_made_again_replaces_its_stored_rows():
-    stored = {r["case"] for r in _read(STORED / "runs.csv")}
+    stored = {(r["profile"], r["case"]) for r in _read(STORED / "runs.csv")}
     out = kept_rows(STORED, _new_run("B"), made={"B"}, profile="steady")
-    assert out["kept"] == {("steady", c) for c in stored - {"B"}}
-    assert [r["case"] for r in out["runs"] if r["case"] == "B"] == ["B"] and out["runs"][-1]["steps"] == 12345.0
+    assert out["kept"] == stored - {("steady", "B")}  # B at steady_a4 is another run, and stays
+    assert [r["steps"] for r in out["runs"] if (r["profile"], r["case"]) == ("steady", "B")] == [12345.0]
     # B's stored flux (0.0203) gives way to the new run's
-    assert [r["ours"] for r in out["numbers"] if (r["quantity"], r["case"]) == ("solids_flow_rate", "B")] == [0.03]
+    assert [r["ours"] for r in out["numbers"]
+            if (r["profile"], r["quantity"], r["case"]) == ("steady", "solids_flow_rate", "B")] == [0.03]
 
 
 def test_a_folder_in_other_columns_is_refused(tmp_path):
@@ -85,7 +104,8 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
 
     for p in STORED.glob("*.csv"):
         shutil.copy(p, tmp_path / p.name)
-    assert set(stored_numbers(tmp_path, {"B_plus"}, "steady")) == {r["case"] for r in _read(STORED / "runs.csv")} - {"B_plus"}
+    assert set(stored_numbers(tmp_path, {"B_plus"}, "steady")) == \
+        {r["case"] for r in _read(STORED / "runs.csv") if r["profile"] == "steady"} - {"B_plus"}
     c = {"theta_target": 0.42, "Re_target": 0.12, "developed": True, "P_Fz_gt_1": 0.0995, "P_Fx_gt_1": 0.393,
          "k_star_mean": float("nan"), "solids_flow_rate": 0.0813, "solids_flow_rate_stderr": 0.0084}
     write_numbers({"steady": {"C": c}}, tmp_path / NUMBERS_FILE)
@@ -96,7 +116,7 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
     tables = _new_run("B_plus")
     tables["numbers"] = [with_profile(r, "steady") for r in numbers_table({**kept, **new})]
     out = kept_rows(tmp_path, tables, made={"B_plus"}, profile="steady")
-    rows = {r["quantity"]: r for r in out["numbers"] if r["case"].startswith("sweep Re 0.12")}
+    rows = {r["quantity"]: r for r in out["numbers"] if r["profile"] == "steady" and r["case"].startswith("sweep Re 0.12")}
     assert rows["P_Fz_gt_1_min_theta_ge_0p15"]["ours"] == 0.0995
     assert rows["P_Fx_gt_1_min_theta_ge_0p1"]["ours"] == 0.393
     # without C's numbers the row would be empty: the join must not depend on which datasets are given
@@ -118,7 +138,7 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
 
     for p in list(STORED.glob("*.csv")) + [STORED / NUMBERS_FILE]:
         shutil.copy(p, tmp_path / p.name)
-    runs = {r["case"]: r for r in _read(STORED / "runs.csv")}
+    runs = {r["case"]: r for r in _read(STORED / "runs.csv") if r["profile"] == "steady"}
     kept = stored_numbers(tmp_path, set(), "steady")
     b = kept["B"]
     assert b["solids_flow_rate"] == float(runs["B"]["solids_flow_rate"]) and b["developed"] is True
@@ -140,13 +160,18 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
 def test_the_same_case_at_another_profile_is_another_run(tmp_path):
     """B at steady_a4 (a = 4) joins a folder that holds B at steady (a = 3): both stay, the
     steady rows byte for byte; this profile's numbers are made from its own runs only (B's a = 3
-    numbers are not an a = 4 run's: stored_numbers at steady_a4 finds none); and a later join at
+    numbers are not an a = 4 run's: stored_numbers at steady_a4 finds none in a folder of steady
+    runs, and in the stored folder, which holds both, B's a = 4 numbers); and a later join at
     steady leaves the steady_a4 rows as they are."""
-    from analysis.steady import NUMBERS_FILE, stored_numbers
+    from analysis.steady import stored_numbers
 
-    for p in list(STORED.glob("*.csv")) + [STORED / NUMBERS_FILE]:
-        shutil.copy(p, tmp_path / p.name)
-    stored = {n: _read(STORED / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
+    a3 = {r["case"]: r for r in _read(STORED / "runs.csv") if r["profile"] == "steady"}
+    a4 = stored_numbers(STORED, set(), "steady_a4")
+    if "B" in a4:  # the stored B at a = 4: its own flux, not the a = 3 run's
+        assert a4["B"]["solids_flow_rate"] != float(a3["B"]["solids_flow_rate"])
+        assert stored_numbers(STORED, set(), "steady")["B"]["solids_flow_rate"] == float(a3["B"]["solids_flow_rate"])
+    _folder_at("steady", tmp_path)
+    stored = {n: _read(tmp_path / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
     assert stored_numbers(tmp_path, set(), "steady_a4") == {}
     out = kept_rows(tmp_path, _new_run("B", "steady_a4"), made={"B"}, profile="steady_a4")
     assert ("steady", "B") in out["kept"]
