@@ -28,16 +28,21 @@ def _new_run(case, profile="steady"):
     return tables
 
 
-def _folder_without(case, into):
-    """The stored folder as it was before `case` joined it: its rows of runs, series and profiles
-    dropped (its numbers rows stay; a row that needs it is not a kept one)."""
+def _stored_tables_where(keep, into):
+    """The stored folder's four tables written into `into` with the rows keep(table, row) accepts."""
     for n in ("runs", "series", "profiles", "numbers"):
         rows = _read(STORED / f"{n}.csv")
         with open(into / f"{n}.csv", "w", newline="") as fh:
             w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
             w.writeheader()
-            w.writerows(r for r in rows if n == "numbers" or r["case"] != case)
+            w.writerows(r for r in rows if keep(n, r))
     return into
+
+
+def _folder_without(case, into):
+    """The stored folder as it was before `case` joined it: its rows of runs, series and profiles
+    dropped (its numbers rows stay; a row that needs it is not a kept one)."""
+    return _stored_tables_where(lambda n, r: n == "numbers" or r["case"] != case, into)
 
 
 def _folder_at(profile, into):
@@ -47,12 +52,7 @@ def _folder_at(profile, into):
 
     from analysis.steady import NUMBERS_FILE, write_numbers
 
-    for n in ("runs", "series", "profiles", "numbers"):
-        rows = _read(STORED / f"{n}.csv")
-        with open(into / f"{n}.csv", "w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
-            w.writeheader()
-            w.writerows(r for r in rows if r["profile"] == profile)
+    _stored_tables_where(lambda n, r: r["profile"] == profile, into)
     write_numbers({profile: json.loads((STORED / NUMBERS_FILE).read_text())[profile]}, into / NUMBERS_FILE)
     return into
 
@@ -167,9 +167,9 @@ def test_the_same_case_at_another_profile_is_another_run(tmp_path):
 
     a3 = {r["case"]: r for r in _read(STORED / "runs.csv") if r["profile"] == "steady"}
     a4 = stored_numbers(STORED, set(), "steady_a4")
-    if "B" in a4:  # the stored B at a = 4: its own flux, not the a = 3 run's
-        assert a4["B"]["solids_flow_rate"] != float(a3["B"]["solids_flow_rate"])
-        assert stored_numbers(STORED, set(), "steady")["B"]["solids_flow_rate"] == float(a3["B"]["solids_flow_rate"])
+    # the stored B at a = 4: its own flux, not the a = 3 run's
+    assert a4["B"]["solids_flow_rate"] != float(a3["B"]["solids_flow_rate"])
+    assert stored_numbers(STORED, set(), "steady")["B"]["solids_flow_rate"] == float(a3["B"]["solids_flow_rate"])
     _folder_at("steady", tmp_path)
     stored = {n: _read(tmp_path / f"{n}.csv") for n in ("runs", "series", "profiles", "numbers")}
     assert stored_numbers(tmp_path, set(), "steady_a4") == {}
