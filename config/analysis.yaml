@@ -11,3 +11,25 @@ onset:
 exceedance:
   # P(F_z* > 1) "practically zero" (Sec. IV D, Fig. 18) read as below this, "significant" as at or above
   practically_zero: 0.01
+protocol:
+  # The paper's run lengths, judged on every stored stationary run (runs.csv) in units of its own
+  # measured 1/gamma0 (tests/regeneration/test_numbers.py): "averaging is done ... over a time
+  # span starting at t = 100/gamma until (at least) t = 200/gamma" and "the simulations reported
+  # here typically run until t ~ 3 10^2/gamma0" (Sec. IV A; config/paper_numbers.yaml `time`).
+  # So: averages from >= 100/gamma0 over >= 100/gamma0, each run to >= 200/gamma0 and the cases
+  # below to 300/gamma0 (the three reference simulations and B's second realization; steady_a4
+  # is the paper's minimum by design). Which cases run the whole length is ours.
+  full_length:
+    steady: [A, B, C, B2]
+  # Stored runs measured short of it (a strict expected failure each, its reason the values), so
+  # that the run made again shows as an unexpected pass. Their steps were planned from the
+  # nominal shear rate; the measured gamma0 came out 0.4-1.1% lower (C's 2.5% higher).
+  short:
+    steady:
+      A: "averages from 99.06/gamma0 (its run to 301.2/gamma0, 228,000 steps; the window start is the profile's 100/gamma nominal, gamma0 0.94% below it)"
+      B: "to 299.985/gamma0, averages from 99.995/gamma0 (225,000 steps; gamma0 0.005% below the nominal shear rate)"
+      B_minus: "to 199.32/gamma0, averages from 99.66/gamma0 over 99.66/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
+      B_plus: "to 199.29/gamma0, averages from 99.64/gamma0 over 99.64/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
+      C: "to 204.98/gamma0 of the 300 the reference cases run (150,000 steps; averages from 102.49/gamma0)"
+      S_Re0p12_rr4_th0p15: "to 197.76/gamma0, averages from 98.88/gamma0 over 98.88/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
+      S_Re0p12_rr4_th0p05: "to 199.25/gamma0, averages from 99.62/gamma0 over 99.62/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"

@@ -18,3 +18,24 @@ properties:
     required: [practically_zero]
     properties:
       practically_zero: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  protocol:
+    type: object
+    additionalProperties: false
+    required: [full_length, short]
+    description: >
+      the paper's run lengths as the stored stationary runs are judged on them
+      (tests/regeneration/test_numbers.py): the cases that run to run_length_gamma_t, and the
+      runs known to fall short
+    properties:
+      full_length:
+        type: object
+        description: per profile, the cases that run to the paper's run_length_gamma_t (the others to the end of its averaging window)
+        additionalProperties:
+          type: array
+          items: {type: string, minLength: 1}
+      short:
+        type: object
+        description: per profile and case, a stored run measured short of the protocol (a strict expected failure, its reason the values)
+        additionalProperties:
+          type: object
+          additionalProperties: {type: string, minLength: 1}

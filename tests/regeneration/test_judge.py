@@ -5,7 +5,7 @@ default (no workflow results needed): they check the checks, with the tolerances
 import pytest
 
 from analysis.numbers import numbers_table
-from tests.regeneration.judge import TOL, Unsupported, judge
+from tests.regeneration.judge import TOL, Unsupported, judge, protocol_shortfall
 
 ROWS = numbers_table({})
 PROFILES = ("paper", "quick", "smoke", "steady")
@@ -79,3 +79,23 @@ def test_a_profile_judged_as_another_gets_its_verdicts_and_keeps_its_own_disagre
         case = {**row, "ours": ours, "ours_stderr": se}
         assert judge(case, "steady_a4")[0] == judge(case, "steady")[0]
     assert not judge({**row, "ours": 0.0}, "steady_a4")[0]
+
+
+def test_the_run_length_check_fails_a_short_run_and_passes_a_long_enough_one():
+    """protocol_shortfall on made-up rows of runs.csv: the paper's window (100-200/gamma0) and
+    run length (300/gamma0 for the full-length cases) as shipped; each way of falling short is
+    named, a run just long enough passes."""
+    ok = {"case": "B2", "average_from_gamma0_t": "100.0", "run_gamma0_t": "300.0"}
+    assert protocol_shortfall(ok, "steady") == []
+    assert protocol_shortfall({**ok, "case": "B_plus", "run_gamma0_t": "200.0"}, "steady") == []
+    late = protocol_shortfall({**ok, "average_from_gamma0_t": "99.9"}, "steady")
+    assert len(late) == 1 and late[0].startswith("averages from")
+    assert protocol_shortfall({**ok, "run_gamma0_t": "299.9"}, "steady")[0].startswith("runs to")
+    # the minimum run, its window shortened by a late start
+    brief = protocol_shortfall({"case": "B_plus", "average_from_gamma0_t": "101.0", "run_gamma0_t": "200.5"}, "steady")
+    assert len(brief) == 1 and brief[0].startswith("averages over")
+    # B2 needs 300 at steady, not at a profile that does not name it
+    assert protocol_shortfall({**ok, "run_gamma0_t": "250.0"}, "steady")
+    assert protocol_shortfall({**ok, "run_gamma0_t": "250.0"}, "steady_a4") == []
+    # a missing number is a shortfall, never a pass
+    assert len(protocol_shortfall({"case": "B"}, "steady")) == 3

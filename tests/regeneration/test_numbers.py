@@ -13,7 +13,9 @@ tolerance is not null) and the folder holds every run it needs (numbers.csv `nee
 runs.csv or the per-case analysis of a workflow run): then a missing number fails, and a number
 config/tolerances.yaml lists under `disagrees` for the profile and case is a strict expected
 failure whose reason is what was measured. Rows whose runs the folder does not hold are not
-collected; test_rows_left_out names them. The mutation tests in test_judge.py always run."""
+collected; test_rows_left_out names them. Each run of a stationary folder (runs.csv) is judged on
+the paper's run lengths in its own measured gamma0 (config/analysis.yaml `protocol`; a run listed
+there as short is a strict expected failure). The mutation tests in test_judge.py always run."""
 import csv
 import math
 from pathlib import Path
@@ -22,7 +24,7 @@ import pytest
 import yaml
 
 from tests.conftest import ROOT
-from tests.regeneration.judge import JUDGED_AS, TOL, judge, tolerance_profile, value
+from tests.regeneration.judge import JUDGED_AS, PROTOCOL, TOL, judge, protocol_shortfall, tolerance_profile, value
 
 STORED = ROOT / "book" / "measured" / "steady"
 
@@ -71,6 +73,11 @@ def select(rows: list[dict], profile: str, runs: set[str]) -> tuple[list[dict], 
 
 
 def pytest_generate_tests(metafunc):
+    if "run" in metafunc.fixturenames:
+        folder, profiles = folder_and_profiles(metafunc.config)
+        held = _read(folder / "runs.csv") if (folder / "runs.csv").exists() else []
+        runs = [r for r in held if r.get("profile") in profiles]
+        metafunc.parametrize("run", runs, ids=[f"{r['case']}-{r['profile']}" for r in runs])
     if "row" not in metafunc.fixturenames:
         return
     folder, profiles = folder_and_profiles(metafunc.config)
@@ -133,3 +140,15 @@ def test_number_matches_the_paper(profile, row, request):
     assert math.isfinite(value(row["ours"])), f"{row['quantity']} of {row['case']}: missing, though its runs are held"
     ok, what = judge(row, profile)
     assert ok, what
+
+
+def test_a_stored_run_follows_the_papers_run_lengths(run, request):
+    """Every run of a stationary folder averages from >= 100/gamma0 over >= 100/gamma0 and runs to
+    >= 200/gamma0 (A, B, C, B2 at steady to 300/gamma0), in its own measured gamma0
+    (judge.protocol_shortfall); a run config/analysis.yaml lists under protocol.short is a strict
+    expected failure whose reason is what it measured."""
+    known = PROTOCOL["short"].get(run["profile"], {}).get(run["case"])
+    if known:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=f"measured: {known}"))
+    short = protocol_shortfall(run, run["profile"])
+    assert not short, f"{run['case']} at {run['profile']}: " + "; ".join(short)
