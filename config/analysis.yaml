@@ -21,6 +21,9 @@ protocol:
   # is the paper's minimum by design). Which cases run the whole length is ours.
   full_length:
     steady: [A, B, C, B2]
+  # a run made again to reach these lengths is planned from the gamma0 an earlier run of its
+  # scene measured (python -m workflow.plan protocol), with this fraction to spare
+  margin: 0.01
   # Stored runs measured short of it (a strict expected failure each, its reason the values), so
   # that the run made again shows as an unexpected pass. Their steps were planned from the
   # nominal shear rate; the measured gamma0 came out 0.4-1.1% lower (C's 2.5% higher).

@@ -11,11 +11,16 @@ interval and time budget that let a run longer than a job finish through resubmi
 """
 from __future__ import annotations
 
+import argparse
+import csv
 import functools
+import math
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 from analysis.figures import catalogue
+from analysis.protocol import needed, protocol, shortfall
 from solver.cases import case_profile, case_scene, get, load_cases, load_profiles, run_steps, scaled_window_steps
 from solver.config.overrides import parse_override
 from solver.config.schema import default_of, validate_structure, validated_file
@@ -159,6 +164,27 @@ class Plan:
         return Run(name, case, profile, variant or None, bed, steps, interval, ms, self.job_minutes(minutes),
                    self.mem_mb(case, profile), " ".join(options))
 
+    def protocol_sets(self, row: dict) -> list[str] | None:
+        """The overrides (run.steps, diagnostics.average_from) of the shortest run of a stored
+        run's scene that reaches the paper's run lengths (analysis/protocol.py), planned from the
+        gamma0 per step that run measured (row: a row of runs.csv) with protocol.margin to spare,
+        in whole sampling intervals; None when the stored run reaches them. The same bed and code
+        give the same trajectory, so only the window's gamma0 can differ, and by less than the
+        margin."""
+        profile, case = row["profile"], row["case"]
+        if not shortfall(row, profile):
+            return None
+        start, window, end = needed(case, profile)
+        spare = 1.0 + protocol()["margin"]
+        _, interval = run_steps(self.all_cases[case], case_profile(profile))
+        per_step = float(row["run_gamma0_t"]) / float(row["steps"])  # the measured gamma0, per time step
+
+        def steps_for(t: float) -> int:
+            return interval * math.ceil(t * spare / per_step / interval)
+
+        first = steps_for(start)
+        return [f"run.steps={max(steps_for(end), first + steps_for(window))}", f"diagnostics.average_from={first}"]
+
     def ms_per_step(self, profile: str) -> float:
         """The measured cost of a step at a profile on the configured backend (config/costs.yaml)."""
         return self.costs["ms_per_step"][self.backend][profile]
@@ -229,3 +255,27 @@ class Plan:
     def book_results(self, which: str) -> str:
         """DERKSEN_RESULTS of the book's build: the profile's results folder, or none."""
         return "none" if which == "methods" else f"{self.results}/{which}"
+
+
+def main(argv=None) -> int:
+    """python -m workflow.plan protocol RUNS.csv: for each stored run short of the paper's run
+    lengths, the command that makes it again long enough (Plan.protocol_sets)."""
+    p = argparse.ArgumentParser(prog="python -m workflow.plan")
+    sub = p.add_subparsers(dest="command", required=True)
+    pr = sub.add_parser("protocol", help="the runs of a stationary folder to make again, and how")
+    pr.add_argument("runs", help="runs.csv of a stationary folder (book/measured/steady/runs.csv)")
+    args = p.parse_args(argv)
+    with open(args.runs, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    for row in rows:
+        plan = Plan({"profile": row["profile"], "threads": 2, "results": "results"})
+        sets = plan.protocol_sets(row)
+        if sets:
+            print(f"{row['case']} at {row['profile']} ({'; '.join(shortfall(row, row['profile']))}): "
+                  f"snakemake -c 2 results/{row['profile']}/cases/{row['case']}.nc --config profile={row['profile']} "
+                  f"'case_set=[{','.join(sets)}]'")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

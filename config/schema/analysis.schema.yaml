@@ -21,7 +21,7 @@ properties:
   protocol:
     type: object
     additionalProperties: false
-    required: [full_length, short]
+    required: [full_length, margin, short]
     description: >
       the paper's run lengths as the stored stationary runs are judged on them
       (tests/regeneration/test_numbers.py): the cases that run to run_length_gamma_t, and the
@@ -33,6 +33,7 @@ properties:
         additionalProperties:
           type: array
           items: {type: string, minLength: 1}
+      margin: {type: number, minimum: 0, maximum: 0.2, description: fraction to spare when a run is planned from an earlier one's measured gamma0}
       short:
         type: object
         description: per profile and case, a stored run measured short of the protocol (a strict expected failure, its reason the values)

@@ -9,22 +9,17 @@ row is not judged there. A tolerance {spread: S, sigmas: K} (the stationary rung
 own spread between realizations S plus K standard errors of our window mean (the row's
 ours_stderr, relative to the paper's value): both measured, neither from the result judged.
 
-A run of a stationary folder (runs.csv) is judged on the paper's run lengths (`protocol_shortfall`,
-config/analysis.yaml `protocol`)."""
+A run of a stationary folder (runs.csv) is judged on the paper's run lengths by
+analysis/protocol.py (config/analysis.yaml `protocol`)."""
 from __future__ import annotations
 
 import math
 
-import yaml
-
-from analysis.settings import load as analysis_settings
 from solver.config.catalogue import load_profiles
 from solver.config.schema import validated_file
 from tests.conftest import ROOT
 
 TOL = validated_file(ROOT / "config" / "tolerances.yaml", "tolerances.schema.yaml")
-PAPER_TIME = yaml.safe_load((ROOT / "config" / "paper_numbers.yaml").read_text())["time"]
-PROTOCOL = analysis_settings()["protocol"]
 # a profile whose numbers another profile's tolerances judge (config/profiles.yaml: judged_as)
 JUDGED_AS = {name: p["judged_as"] for name, p in load_profiles().items() if p.get("judged_as")}
 
@@ -72,23 +67,3 @@ def judge(row: dict, profile: str, tolerances: dict = TOL) -> tuple[bool, str]:
     return rel <= tol, (f"{q} of {row['case']}: ours {ours:.4g}, paper {paper:.4g} ({rel:.0%} against "
                         f"{tol:.0%}: {t['reason']})")
 
-
-def protocol_shortfall(run: dict, profile: str, paper_time: dict = PAPER_TIME,
-                       protocol: dict = PROTOCOL) -> list[str]:
-    """How a stored run (a row of runs.csv) falls short of the paper's run lengths, in units of
-    its own measured 1/gamma0; empty when it does not. The paper: "averaging is done ... over a
-    time span starting at t = 100/gamma until (at least) t = 200/gamma", and its simulations
-    "typically run until t ~ 3 10^2/gamma0" (Sec. IV A): the averages start at >= the window's
-    start and last >= its length, and the run reaches the window's end, or run_length_gamma_t for
-    the cases of protocol.full_length at the profile."""
-    start, end = paper_time["averaging_window_gamma_t"]
-    need = paper_time["run_length_gamma_t"] if run["case"] in protocol["full_length"].get(profile, []) else end
-    t0, t1 = value(run.get("average_from_gamma0_t")), value(run.get("run_gamma0_t"))
-    short = []
-    if not t0 >= start:
-        short.append(f"averages from {t0:.5g}/gamma0 (at least {start:g})")
-    if not t1 - t0 >= end - start:
-        short.append(f"averages over {t1 - t0:.5g}/gamma0 (at least {end - start:g})")
-    if not t1 >= need:
-        short.append(f"runs to {t1:.5g}/gamma0 (at least {need:g})")
-    return short

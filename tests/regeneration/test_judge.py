@@ -5,7 +5,8 @@ default (no workflow results needed): they check the checks, with the tolerances
 import pytest
 
 from analysis.numbers import numbers_table
-from tests.regeneration.judge import TOL, Unsupported, judge, protocol_shortfall
+from analysis.protocol import shortfall as protocol_shortfall
+from tests.regeneration.judge import TOL, Unsupported, judge
 
 ROWS = numbers_table({})
 PROFILES = ("paper", "quick", "smoke", "steady")

@@ -24,7 +24,8 @@ import pytest
 import yaml
 
 from tests.conftest import ROOT
-from tests.regeneration.judge import JUDGED_AS, PROTOCOL, TOL, judge, protocol_shortfall, tolerance_profile, value
+from analysis.protocol import protocol, shortfall
+from tests.regeneration.judge import JUDGED_AS, TOL, judge, tolerance_profile, value
 
 STORED = ROOT / "book" / "measured" / "steady"
 
@@ -145,10 +146,10 @@ def test_number_matches_the_paper(profile, row, request):
 def test_a_stored_run_follows_the_papers_run_lengths(run, request):
     """Every run of a stationary folder averages from >= 100/gamma0 over >= 100/gamma0 and runs to
     >= 200/gamma0 (A, B, C, B2 at steady to 300/gamma0), in its own measured gamma0
-    (judge.protocol_shortfall); a run config/analysis.yaml lists under protocol.short is a strict
+    (analysis/protocol.py); a run config/analysis.yaml lists under protocol.short is a strict
     expected failure whose reason is what it measured."""
-    known = PROTOCOL["short"].get(run["profile"], {}).get(run["case"])
+    known = protocol()["short"].get(run["profile"], {}).get(run["case"])
     if known:
         request.applymarker(pytest.mark.xfail(strict=True, reason=f"measured: {known}"))
-    short = protocol_shortfall(run, run["profile"])
+    short = shortfall(run, run["profile"])
     assert not short, f"{run['case']} at {run['profile']}: " + "; ".join(short)

@@ -146,3 +146,54 @@ def test_planning_loads_neither_pyplot_nor_numba():
             "print(sorted(m for m in ('matplotlib.pyplot', 'numba') if m in sys.modules))")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr
+
+
+def _planned(row, sets, gamma_factor=1.0):
+    """The row a run made with `sets` would store, its gamma0 per step that of `row` times gamma_factor."""
+    per_step = float(row["run_gamma0_t"]) / float(row["steps"]) * gamma_factor
+    steps, first = (int(s.split("=")[1]) for s in sets)
+    return {**row, "steps": str(steps), "average_from_gamma0_t": str(first * per_step),
+            "run_gamma0_t": str(steps * per_step)}, steps, first
+
+
+def test_a_run_made_again_from_a_short_one_reaches_the_papers_run_lengths():
+    """Plan.protocol_sets plans from the gamma0 per step a stored run measured: the run it plans
+    reaches the paper's lengths (analysis/protocol.py) even with a gamma0 lower by the margin, in
+    whole sampling intervals; a run that reaches them is not planned again."""
+    from analysis.protocol import needed, protocol, shortfall
+
+    p = plan(profile="steady")
+    margin = protocol()["margin"]
+    # gamma0 1.1% below the nominal shear rate at the paper's minimum (theta 0.15 stored such a run),
+    # 0.005% below at the full length (B), 2.5% above (C)
+    rows = [{"case": "S_Re0p12_rr4_th0p15", "profile": "steady", "steps": "150000", "run_gamma0_t": "197.757",
+             "average_from_gamma0_t": "98.878"},
+            {"case": "B", "profile": "steady", "steps": "225000", "run_gamma0_t": "299.985",
+             "average_from_gamma0_t": "99.995"},
+            {"case": "C", "profile": "steady", "steps": "150000", "run_gamma0_t": "204.981",
+             "average_from_gamma0_t": "102.491"}]
+    for row in rows:
+        assert shortfall(row, "steady"), row
+        sets = p.protocol_sets(row)
+        _, interval = run_steps(load_cases()[row["case"]], case_profile("steady"))
+        for factor in (1.0, 1.0 / (1.0 + margin)):
+            made, steps, first = _planned(row, sets, factor)
+            assert shortfall(made, "steady") == [], (row["case"], factor, made)
+        assert steps % interval == 0 and first % interval == 0
+        # no more than the margin to spare: one sampling interval less would not keep it
+        made_exact, *_ = _planned(row, sets)
+        per_step = float(made_exact["run_gamma0_t"]) / steps
+        start = needed(row["case"], "steady")[0]
+        assert (first - interval) * per_step < start * (1.0 + margin) <= first * per_step
+        assert p.protocol_sets({**made_exact}) is None
+    assert p.protocol_sets({**rows[0], "run_gamma0_t": "201.0", "average_from_gamma0_t": "100.5"}) is None
+
+
+def test_the_rerun_plan_names_each_short_stored_run_with_its_command(tmp_path):
+    runs = tmp_path / "runs.csv"
+    runs.write_text("case,profile,steps,run_gamma0_t,average_from_gamma0_t\n"
+                    "B_plus,steady,150000,199.287,99.643\nB2,steady,225000,300.568,100.189\n")
+    out = subprocess.run([sys.executable, "-m", "workflow.plan", "protocol", str(runs)], cwd=ROOT,
+                         capture_output=True, text=True, check=True).stdout.splitlines()
+    assert len(out) == 1 and out[0].startswith("B_plus at steady (averages from 99.643/gamma0")
+    assert "snakemake -c 2 results/steady/cases/B_plus.nc --config profile=steady 'case_set=[run.steps=" in out[0]
