@@ -34,5 +34,4 @@ protocol:
       B_minus: "to 199.32/gamma0, averages from 99.66/gamma0 over 99.66/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
       B_plus: "to 199.29/gamma0, averages from 99.64/gamma0 over 99.64/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
       C: "to 204.98/gamma0 of the 300 the reference cases run (150,000 steps; averages from 102.49/gamma0)"
-      S_Re0p12_rr4_th0p15: "to 197.76/gamma0, averages from 98.88/gamma0 over 98.88/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
       S_Re0p12_rr4_th0p05: "to 199.25/gamma0, averages from 99.62/gamma0 over 99.62/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"

@@ -112,7 +112,7 @@ mean_ux_over_Us:
   reason: the mean of a wide PDF over few moving spheres; the paper itself quotes 0.31 against the experiment's 0.32
   disagrees:
     steady:
-      S_Re0p12_rr4_th0p15: "the Shields run theta 0.15 at steady (a = 3, Re 0.119, theta 0.148, to the paper's minimum 198/gamma0, window 99-198/gamma0) is not developed: the bed comes to rest inside the window (k* trend -3.9 +- 1.2, flux trend -2.8 +- 0.6 of their means, limit 0.5; flux by 20/gamma0 blocks 0.019 at 0-20, 0.008 at 100-120, 0.0016 at 140-160, 0.0000 at 160-180, bed height 9.20a -> 9.14a), so few spheres are left above the cut-off: mean u_x/U_s of the spheres above the cut-off 0.092 against the paper's 0.31 (-70%; tolerance 30%)"
+      S_Re0p12_rr4_th0p15: "the Shields run theta 0.15 at steady (a = 3, Re 0.119, theta 0.148, to 201.7/gamma0, window 100.8-201.7/gamma0) is not developed: the bed comes to rest inside the window (k* trend -3.7 +- 1.1, flux trend -2.4 +- 0.6 of their means, limit 0.5; flux by 20/gamma0 blocks 0.019 at 0-20, 0.008 at 100-120, 0.0016 at 140-160, 0.0000 at 160-180, bed height 9.20a -> 9.14a), so few spheres are left above the cut-off: mean u_x/U_s of the spheres above the cut-off 0.085 against the paper's 0.31 (-73%; tolerance 30%)"
   unsupported: >
     at quick the spheres above the cut-off are mostly creeping ones of a bed still setting
     (measured 0.051 U_s against the paper's 0.31, k_star_drift 1.1)
@@ -124,7 +124,7 @@ halving_cutoff_lowers_mean_by:
   reason: a difference of two means of the same PDF
   disagrees:
     steady:
-      S_Re0p12_rr4_th0p15: "the Shields run theta 0.15 at steady (a = 3, Re 0.119, theta 0.148, to the paper's minimum 198/gamma0, window 99-198/gamma0) is not developed: the bed comes to rest inside the window (k* trend -3.9 +- 1.2, flux trend -2.8 +- 0.6 of their means, limit 0.5; flux by 20/gamma0 blocks 0.019 at 0-20, 0.008 at 100-120, 0.0016 at 140-160, 0.0000 at 160-180, bed height 9.20a -> 9.14a), so few spheres are left above the cut-off: halving the cut-off lowers the mean by 39% against the paper's 20% (+96%; tolerance 50%)"
+      S_Re0p12_rr4_th0p15: "the Shields run theta 0.15 at steady (a = 3, Re 0.119, theta 0.148, to 201.7/gamma0, window 100.8-201.7/gamma0) is not developed: the bed comes to rest inside the window (k* trend -3.7 +- 1.1, flux trend -2.4 +- 0.6 of their means, limit 0.5; flux by 20/gamma0 blocks 0.019 at 0-20, 0.008 at 100-120, 0.0016 at 140-160, 0.0000 at 160-180, bed height 9.20a -> 9.14a), so few spheres are left above the cut-off: halving the cut-off lowers the mean by 39% against the paper's 20% (+94%; tolerance 50%)"
   unsupported: as mean_ux_over_Us (halving the cut-off lowers the quick mean by 42%, the paper's 20%)
 flux_ratio_theta_0p8_Re_0p37_over_Re_0p04:
   paper: 0.5
