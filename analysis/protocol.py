@@ -9,6 +9,7 @@ result (the slope of the measured profile), so a run planned for 100-200/gamma c
 (workflow/plan.py turns it into steps)."""
 from __future__ import annotations
 
+import functools
 import math
 
 from solver.config.paths import CONFIG_DIR
@@ -17,8 +18,10 @@ from solver.yamlio import read_yaml_file
 from .settings import load
 
 
+@functools.lru_cache(maxsize=1)
 def paper_time() -> dict:
-    """config/paper_numbers.yaml `time`: averaging_window_gamma_t, run_length_gamma_t."""
+    """config/paper_numbers.yaml `time`: averaging_window_gamma_t, run_length_gamma_t (read once;
+    callers only read it)."""
     return read_yaml_file(CONFIG_DIR / "paper_numbers.yaml")["time"]
 
 

@@ -267,8 +267,9 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     with open(args.runs, newline="") as fh:
         rows = list(csv.DictReader(fh))
+    plans = {}  # one plan per profile: each reads the config files
     for row in rows:
-        plan = Plan({"profile": row["profile"], "threads": 2, "results": "results"})
+        plan = plans.setdefault(row["profile"], Plan({"profile": row["profile"], "threads": 2, "results": "results"}))
         sets = plan.protocol_sets(row)
         if sets:
             print(f"{row['case']} at {row['profile']} ({'; '.join(shortfall(row, row['profile']))}): "

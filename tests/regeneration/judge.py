@@ -66,4 +66,3 @@ def judge(row: dict, profile: str, tolerances: dict = TOL) -> tuple[bool, str]:
     rel = abs(ours - paper) / abs(paper)
     return rel <= tol, (f"{q} of {row['case']}: ours {ours:.4g}, paper {paper:.4g} ({rel:.0%} against "
                         f"{tol:.0%}: {t['reason']})")
-

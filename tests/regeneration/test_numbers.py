@@ -23,8 +23,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from tests.conftest import ROOT
 from analysis.protocol import protocol, shortfall
+from tests.conftest import ROOT
 from tests.regeneration.judge import JUDGED_AS, TOL, judge, tolerance_profile, value
 
 STORED = ROOT / "book" / "measured" / "steady"
