@@ -21,7 +21,9 @@ The surface points of a sphere reach only the nodes of a box around it, at most
 
 The 3-point kernel's interpolation and spreading (`_interp3`, `_spread3`) are unrolled on
 unsigned flat indices (numba tests a signed index for wrap-around at every access); other kernels
-take the general loops. Same products and order either way.
+take the general loops. Same products and order either way. u*'s moments (four nodes at a time)
+and the spreading onto a support row of three (three nodes at a time) run in the lanes of vector
+instructions (vector.py), each lane the scalar operations in their order: the same bits.
 
 Four parallel regions a step for one forcing pass (two more per further pass), each with the
 work of its points; no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
@@ -44,6 +46,7 @@ from ..kernels.tables import CX, CY, CZ
 from .fluid import _gather_row, bounce_back
 from ..kernels.ibm import delta1, interp_point, point_force, sphere_total, surface_point
 from .ibm import _dealt
+from .vector import WIDTH, spread_lanes1, spread_lanes3, ustar_lanes
 
 
 def block_size(radius: float, m: int) -> int:
@@ -250,12 +253,17 @@ def _wrap3(v, n):
 
 
 @njit(cache=True, inline="always")
-def _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, nc, wts, ny, nx, ff):
+def _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, nc, wts, wf, ny, nx, ff):
     """The 3-point kernel's spreading of one point onto planes K0 <= K < K1 of the flat field ff
-    (nc, nz ny nx): the reference's products and order (weights z, y, x; nodes plane, row, x)."""
+    (nc, nz ny nx): the reference's products and order (weights z, y, x; nodes plane, row, x).
+    Where the point's three x-nodes and the one after them lie in the row (no wrap-around), a row
+    of three takes one vector operation per component (vector.py; wf: the weights flat), the
+    same products and sums node by node."""
     u0, u1, u2 = _wrap3(ix, nx)
     j0, j1, j2 = _wrap3(jy, ny)
     unx = np.uint64(nx)
+    lanes = u0 + np.uint64(3) < unx
+    wx = np.uint64(L) * np.uint64(9)  # wts[L, 0, 0] in the flat weights (3 x 3 a point)
     for a in range(3):
         K = kb + a
         if K < K0 or K >= K1:
@@ -266,6 +274,12 @@ def _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, nc, wts, ny, nx, ff):
             j = j0 if b == 0 else (j1 if b == 1 else j2)
             wzy = wz * wts[L, 1, b]
             r = (rk + j) * unx
+            if lanes:
+                if nc == 3:
+                    spread_lanes3(ff, r + u0, wf, wx, wzy, f0, f1, f2)
+                else:
+                    spread_lanes1(ff, r + u0, wf, wx, wzy, f0, f1, f2)
+                continue
             for c in range(3):
                 q = r + (u0 if c == 0 else (u1 if c == 1 else u2))
                 dd = wzy * wts[L, 0, c]
@@ -285,6 +299,7 @@ def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, orde
     its flat view."""
     nc, nz, ny, nx = field.shape
     m = wts.shape[2]
+    wf = wts.reshape(wts.size)
     for bu in range(K0 - bn + 1, K1):
         b = bu % nz if z_periodic else bu + bn - 1
         for p in range(starts[b], starts[b + 1]):
@@ -308,9 +323,9 @@ def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, orde
                 kb = base + i0[L, 2] - origin[s, 2]
                 if m == 3:
                     if nc == 3:
-                        _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, 3, wts, ny, nx, ff)
+                        _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, 3, wts, wf, ny, nx, ff)
                     else:
-                        _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, 1, wts, ny, nx, ff)
+                        _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, 1, wts, wf, ny, nx, ff)
                     continue
                 _run_from(ix, m, nx, ii)
                 _run_from(jy, m, ny, jj)
@@ -410,6 +425,7 @@ def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin,
 def _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar):
     """u* on the row ranges of plane K that this step covers (prepare_slabs)."""
     nq, nz, ny, nx = h.shape
+    rows = buf.reshape(nq * nx)
     for j in range(ny):
         lo, hi = cur[0, K, j], cur[1, K, j]
         if lo >= hi:
@@ -419,13 +435,19 @@ def _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar):
             _gather_row(h, K, j, buf, z_periodic, uwall)
         else:
             _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
-        # each node's moments, its populations summed in the order q = 0..18 (_moments_at)
-        for i in range(lo, hi):
-            r, mx, my, mz = _moments_at(buf, i)
+        # each node's moments, its populations summed in the order q = 0..18: WIDTH nodes at a
+        # time in the lanes of vectors (vector.py), the rest of the range one by one (_moments_at)
+        u0, u1, u2 = ustar[0, K, j], ustar[1, K, j], ustar[2, K, j]
+        i = lo
+        while i + WIDTH <= hi:
+            ustar_lanes(rows, nx, i, u0, u1, u2, g[0], g[1], g[2])
+            i += WIDTH
+        for t in range(i, hi):
+            r, mx, my, mz = _moments_at(buf, t)
             inv = 1.0 / (1.0 + r)
-            ustar[0, K, j, i] = (mx + 0.5 * g[0]) * inv
-            ustar[1, K, j, i] = (my + 0.5 * g[1]) * inv
-            ustar[2, K, j, i] = (mz + 0.5 * g[2]) * inv
+            u0[t] = (mx + 0.5 * g[0]) * inv
+            u1[t] = (my + 0.5 * g[1]) * inv
+            u2[t] = (mz + 0.5 * g[2]) * inv
 
 
 @njit(cache=True, inline="always")

@@ -15,7 +15,8 @@ import numba
 import numpy as np
 import pytest
 
-from solver.backends.cpu.ibm_blocks import _moments_at, _weights, block_size
+from solver.backends.cpu.ibm_blocks import _moments_at, _spread3, _weights, block_size
+from solver.backends.cpu.vector import WIDTH, ustar_lanes
 from solver.backends.kernels.tables import FCX, FCY, FCZ
 from solver.config.settings import Forcing
 from solver.fluid import Fluid
@@ -94,6 +95,89 @@ def test_u_star_moments_are_the_lattice_sums_bit_for_bit():
             want[3] += float(FCZ[q]) * f
         got = _moments_at(buf, i)
         assert np.array(got).tobytes() == np.array(want).tobytes(), i
+
+
+@numba.njit(cache=True)
+def _lanes_over_row(buf, lo, g, out):
+    rows = buf.reshape(buf.shape[0] * buf.shape[1])
+    nx = buf.shape[1]
+    i = lo
+    while i + WIDTH <= nx:
+        ustar_lanes(rows, nx, i, out[0], out[1], out[2], g[0], g[1], g[2])
+        i += WIDTH
+    return i
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_u_star_in_vector_lanes_is_the_scalar_u_star_bit_for_bit(dtype):
+    """u* of WIDTH nodes at a time (vector.py, each lane the scalar's operations) against the
+    loop over the tables for every node, from every start offset of the lanes (unaligned
+    loads): the same bits, signed zeros included, also where the populations are float32
+    (widened before the float64 sums, as the scalar code widens them). A lane summing in
+    another order, or fusing a multiply-add, differs in the last bits of most nodes."""
+    rng = np.random.default_rng(5)
+    buf = rng.normal(0.0, 1e-2, (19, 41)).astype(dtype)
+    buf[:, 0] = 0.0
+    buf[:, 1] = -0.0
+    buf[::2, 2] = -0.0
+    buf[1::2, 3] = 0.0
+    buf[:, 4] = -buf[:, 5]
+    g = np.array([3e-6, -1e-7, -2e-5])
+    for lo in range(WIDTH):
+        out = np.full((3, buf.shape[1]), np.nan)
+        end = _lanes_over_row(buf, lo, g, out)
+        assert end > lo + 8 * WIDTH
+        for i in range(lo, end):
+            s = [0.0, 0.0, 0.0, 0.0]
+            for q in range(19):
+                f = float(buf[q, i])
+                s[0] += f
+                s[1] += float(FCX[q]) * f
+                s[2] += float(FCY[q]) * f
+                s[3] += float(FCZ[q]) * f
+            inv = 1.0 / (1.0 + s[0])
+            want = [(s[1 + c] + 0.5 * g[c]) * inv for c in range(3)]
+            assert out[:, i].tobytes() == np.array(want).tobytes(), (lo, i)
+        assert np.isnan(out[:, :lo]).all() and np.isnan(out[:, end:]).all()
+
+
+@numba.njit(cache=True)
+def _spread_one(L, kb, ix, jy, f, nc, wts, ny, nx, ff):
+    wf = wts.reshape(wts.size)
+    if nc == 3:
+        _spread3(L, 0, ff.shape[1] // (ny * nx), kb, ix, jy, f[0], f[1], f[2], 3, wts, wf, ny, nx, ff)
+    else:
+        _spread3(L, 0, ff.shape[1] // (ny * nx), kb, ix, jy, f[0], f[1], f[2], 1, wts, wf, ny, nx, ff)
+
+
+@pytest.mark.parametrize("nc", [3, 1])
+def test_spreading_a_row_of_three_in_vector_lanes_is_the_scalar_sum_bit_for_bit(nc):
+    """The 3-point spreading of a point (_spread3), whose rows of three take vector lanes where
+    they do not wrap around x, against the scalar products and sums node by node (weights z, y,
+    x; dd = wz wy wx, then field += dd f): the same bits at every node, and the node after each
+    row of three (the vector's fourth lane) keeps its own bits, a negative zero and a NaN
+    included. Points at every x offset, so rows that wrap (scalar) and rows that do not (lanes)
+    are both checked."""
+    rng = np.random.default_rng(11)
+    nz, ny, nx = 4, 5, 9
+    wts = rng.uniform(0.05, 0.7, (3, 3, 3))
+    f = rng.normal(0.0, 1e-3, 3)
+    for ix in range(nx):
+        ff = rng.normal(0.0, 1e-4, (nc, nz * ny * nx))
+        ff[:, 3::7] = -0.0
+        ff[:, 5::11] = np.nan
+        want = ff.copy()
+        L, kb, jy = 1, 1, 3
+        for a in range(3):
+            for b in range(3):
+                wzy = wts[L, 2, a] * wts[L, 1, b]
+                for c in range(3):
+                    q = ((kb + a) * ny + (jy + b) % ny) * nx + (ix + c) % nx
+                    dd = wzy * wts[L, 0, c]
+                    for comp in range(nc):
+                        want[comp, q] += dd * f[comp]
+        _spread_one(L, kb, ix, jy, f, nc, wts, ny, nx, ff)
+        assert ff.tobytes() == want.tobytes(), ix
 
 
 def test_every_support_fits_its_block():
