@@ -73,28 +73,38 @@ def test_one_root_weights_are_the_three_point_kernel():
         assert (wts[0, 0] ** 2).sum() == pytest.approx(0.5, abs=1e-15)
 
 
-def test_u_star_moments_are_the_lattice_sums_bit_for_bit():
-    """u*'s moments at a node (_moments_at, the four sums written out) are rho - 1 = sum_q f_q and
-    sum_q c_q f_q with the lattice's velocity tables, summed over q = 0..18 from 0.0 as the loop
-    over the tables sums them: the same bits, signed zeros included (a row at rest, a row of
-    negative zeros, mixed), so the forcing's numbers do not change with the faster form."""
-    rng = np.random.default_rng(3)
-    buf = rng.normal(0.0, 1e-2, (19, 40))
+def _populations(seed, n, dtype):
+    """A row of populations with zeros, negative zeros, mixed signs and cancelling columns."""
+    buf = np.random.default_rng(seed).normal(0.0, 1e-2, (19, n)).astype(dtype)
     buf[:, 0] = 0.0
     buf[:, 1] = -0.0
     buf[::2, 2] = -0.0
     buf[1::2, 3] = 0.0
     buf[:, 4] = -buf[:, 5]
+    return buf
+
+
+def _loop_sums(buf, i):
+    """rho - 1 and sum_q c_q f_q at node i as the loop over the lattice's tables sums them."""
+    s = [0.0, 0.0, 0.0, 0.0]
+    for q in range(19):
+        f = float(buf[q, i])
+        s[0] += f
+        s[1] += float(FCX[q]) * f
+        s[2] += float(FCY[q]) * f
+        s[3] += float(FCZ[q]) * f
+    return s
+
+
+def test_u_star_moments_are_the_lattice_sums_bit_for_bit():
+    """u*'s moments at a node (_moments_at, the four sums written out) are rho - 1 = sum_q f_q and
+    sum_q c_q f_q with the lattice's velocity tables, summed over q = 0..18 from 0.0 as the loop
+    over the tables sums them: the same bits, signed zeros included (a row at rest, a row of
+    negative zeros, mixed), so the forcing's numbers do not change with the faster form."""
+    buf = _populations(3, 40, np.float64)
     for i in range(buf.shape[1]):
-        want = [0.0, 0.0, 0.0, 0.0]
-        for q in range(19):
-            f = float(buf[q, i])
-            want[0] += f
-            want[1] += float(FCX[q]) * f
-            want[2] += float(FCY[q]) * f
-            want[3] += float(FCZ[q]) * f
         got = _moments_at(buf, i)
-        assert np.array(got).tobytes() == np.array(want).tobytes(), i
+        assert np.array(got).tobytes() == np.array(_loop_sums(buf, i)).tobytes(), i
 
 
 @numba.njit(cache=True)
@@ -115,26 +125,14 @@ def test_u_star_in_vector_lanes_is_the_scalar_u_star_bit_for_bit(dtype):
     loads): the same bits, signed zeros included, also where the populations are float32
     (widened before the float64 sums, as the scalar code widens them). A lane summing in
     another order, or fusing a multiply-add, differs in the last bits of most nodes."""
-    rng = np.random.default_rng(5)
-    buf = rng.normal(0.0, 1e-2, (19, 41)).astype(dtype)
-    buf[:, 0] = 0.0
-    buf[:, 1] = -0.0
-    buf[::2, 2] = -0.0
-    buf[1::2, 3] = 0.0
-    buf[:, 4] = -buf[:, 5]
+    buf = _populations(5, 41, dtype)
     g = np.array([3e-6, -1e-7, -2e-5])
     for lo in range(WIDTH):
         out = np.full((3, buf.shape[1]), np.nan)
         end = _lanes_over_row(buf, lo, g, out)
         assert end > lo + 8 * WIDTH
         for i in range(lo, end):
-            s = [0.0, 0.0, 0.0, 0.0]
-            for q in range(19):
-                f = float(buf[q, i])
-                s[0] += f
-                s[1] += float(FCX[q]) * f
-                s[2] += float(FCY[q]) * f
-                s[3] += float(FCZ[q]) * f
+            s = _loop_sums(buf, i)
             inv = 1.0 / (1.0 + s[0])
             want = [(s[1 + c] + 0.5 * g[c]) * inv for c in range(3)]
             assert out[:, i].tobytes() == np.array(want).tobytes(), (lo, i)
