@@ -62,7 +62,7 @@ total_k_star_mean:
   disagrees:
     steady:
       B_minus: "case B- at steady (a = 3, to 202/gamma0, window 101-202/gamma0) is not developed: k* trend +1.63 +- 0.60, flux trend +0.88 +- 0.33 of their means (limit 0.5), n_eff 9.9 and 9.7 (at least 10); by 20/gamma0 blocks its flux is 0.027-0.036 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): n_p <k*> 0.144 +- 0.031 against the paper's 0.290 (-50%; tolerance 15% + 2 s.e. = 36%)"
-      B_plus: "case B+ at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend +0.02 +- 0.33, n_eff 45 and 21): n_p <k*> 0.085 +- 0.011 against the paper's 0.168 (-50%; tolerance 15% + 2 s.e. = 29%); B at the same rung 24% low, B- 53% low"
+      B_plus: "case B+ at steady (a = 3, to 202/gamma0, window 101-202/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend -0.00 +- 0.33, n_eff 46 and 22): n_p <k*> 0.085 +- 0.011 against the paper's 0.168 (-50%; tolerance 15% + 2 s.e. = 28%); B at the same rung 25% low, B- 50% low"
     steady_a4:
       B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): n_p <k*> 0.102 +- 0.016 against the paper's 0.185 (-45%; tolerance 33%); a = 3 (steady) 0.139 (-25%)"
   unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
@@ -75,7 +75,7 @@ total_k_star_rms:
   disagrees:
     steady:
       B_minus: "case B- at steady (a = 3, to 202/gamma0, window 101-202/gamma0) is not developed: k* trend +1.63 +- 0.60, flux trend +0.88 +- 0.33 of their means (limit 0.5), n_eff 9.9 and 9.7 (at least 10); by 20/gamma0 blocks its flux is 0.027-0.036 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): RMS of n_p k* 0.123 against the paper's 0.148 (-17%; tolerance 15%)"
-      B_plus: "case B+ at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend +0.02 +- 0.33, n_eff 45 and 21): RMS of n_p k* 0.072 against the paper's 0.158 (-54%; tolerance 15%)"
+      B_plus: "case B+ at steady (a = 3, to 202/gamma0, window 101-202/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend -0.00 +- 0.33, n_eff 46 and 22): RMS of n_p k* 0.072 against the paper's 0.158 (-55%; tolerance 15%)"
     steady_a4:
       B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): RMS of n_p k* 0.104 against the paper's 0.148 (-30%; tolerance 15%); a = 3 (steady) 0.130 (-12%)"
   unsupported: as k_star_mean (measured 8-22% of the paper's)
@@ -92,7 +92,7 @@ solids_flow_rate:
     steady:
       B: "case B at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: flux trend -0.07 +- 0.22, n_eff 38): phi' 0.0203 +- 0.0012 against the paper's 0.0326 (-38%; tolerance 20% + 2 s.e. = 28%); over 100-200/gamma0 (the paper's minimum) 0.0218 +- 0.0011 (-33%)"
       B_minus: "case B- at steady (a = 3, to 202/gamma0, window 101-202/gamma0) is not developed: k* trend +1.63 +- 0.60, flux trend +0.88 +- 0.33 of their means (limit 0.5), n_eff 9.9 and 9.7 (at least 10); by 20/gamma0 blocks its flux is 0.027-0.036 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): phi' 0.0200 +- 0.0027 against the paper's 0.0395 (-49%; tolerance 20% + 2 s.e. = 34%)"
-      B_plus: "case B+ at steady (a = 3, to the paper's minimum 199/gamma0, window 100-199/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend +0.02 +- 0.33, n_eff 45 and 21): phi' 0.0148 +- 0.0018 against the paper's 0.0348 (-57%; tolerance 20% + 2 s.e. = 30%); by 20/gamma0 blocks 0.024 at 0-20 (ours) and 0.0095-0.0195 over the window; B 38% low, B- 51% low at the same rung"
+      B_plus: "case B+ at steady (a = 3, to 202/gamma0, window 101-202/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend -0.00 +- 0.33, n_eff 46 and 22): phi' 0.0148 +- 0.0017 against the paper's 0.0348 (-57%; tolerance 20% + 2 s.e. = 30%); by 20/gamma0 blocks 0.024 at 0-20 (ours) and 0.0095-0.0195 over the window; B 38% low, B- 49% low at the same rung"
     steady_a4:
       B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): phi' 0.0202 +- 0.0016 against the paper's 0.0326 (-38%; tolerance 30%), the flux of a = 3 (steady: 0.0203 +- 0.0012 over 100-300/gamma0, 0.0218 over 100-200/gamma0): resolution does not close the gap"
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
