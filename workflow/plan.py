@@ -269,7 +269,9 @@ def main(argv=None) -> int:
         rows = list(csv.DictReader(fh))
     plans = {}  # one plan per profile: each reads the config files
     for row in rows:
-        plan = plans.setdefault(row["profile"], Plan({"profile": row["profile"], "threads": 2, "results": "results"}))
+        if row["profile"] not in plans:
+            plans[row["profile"]] = Plan({"profile": row["profile"], "threads": 2, "results": "results"})
+        plan = plans[row["profile"]]
         sets = plan.protocol_sets(row)
         if sets:
             print(f"{row['case']} at {row['profile']} ({'; '.join(shortfall(row, row['profile']))}): "
