@@ -39,7 +39,7 @@ def _broadcast(builder: ir.IRBuilder, x: ir.Value) -> ir.Value:
                                   ir.Constant(ir.VectorType(ir.IntType(32), WIDTH), [0] * WIDTH))
 
 
-def _load(builder, context, aty, data, index):
+def _load(builder, aty, data, index):
     """WIDTH consecutive elements of a contiguous array from `index`, as doubles."""
     p = builder.gep(data, [index])
     if aty.dtype == types.float64:
@@ -67,7 +67,7 @@ def ustar_lanes(typingctx, rows, nx, i, u0, u1, u2, g0, g1, g2):
         outs = [context.make_array(signature.args[3 + c])(context, builder, value=args[3 + c]) for c in range(3)]
         r = mx = my = mz = _splat(0.0)
         for q in range(len(CX)):
-            f = _load(builder, context, signature.args[0], src.data,
+            f = _load(builder, signature.args[0], src.data,
                       builder.add(builder.mul(ir.Constant(_I64, q), n), start))
             r = builder.fadd(r, builder.fmul(_splat(1.0), f))
             mx = builder.fadd(mx, builder.fmul(_splat(CX[q]), f))
@@ -80,7 +80,6 @@ def ustar_lanes(typingctx, rows, nx, i, u0, u1, u2, g0, g1, g2):
         return context.get_dummy_value()
 
     return sig, codegen
-
 
 
 def _spread_lanes(ncomp: int):
