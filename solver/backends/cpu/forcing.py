@@ -50,7 +50,8 @@ class BlockForcing:
         self.pstart = np.zeros((n_spheres, bn + 1), dtype=np.int64)
         # position and velocities of each sphere at the last step (unchanged: reuse its points)
         self.last_state = np.full((n_spheres, 9), np.nan)
-        self.ustar = np.zeros((3, nz, ny, nx))
+        # u* as records of four doubles a node: its components and the spread volume (ibm_blocks)
+        self.ustar = np.zeros((nz, ny, nx, 4))
         # the spread point volumes, only where the scaling needs them
         self.aux = np.zeros((1 if bd.forcing.scaled else 0, nz, ny, nx))
         # the x-range of each lattice row the previous step's boxes covered, and this step's (all
@@ -107,7 +108,7 @@ class BlockForcing:
         self.ibm_prepare(fluid.h, prev, cur, fluid.field, self.aux, bd.dV, *boxes, fluid.uwall, fluid.g, self.ustar)
         self.rows_covered.reverse()  # this step's rows are the next step's previous ones
         for it in range(bd.iterations):
-            self.ibm_correct(self.ustar if it == 0 else fluid.field, self.aux, it == 0, zp, self.origin, self.extent,
+            self.ibm_correct(fluid.field, self.ustar, self.aux, it == 0, zp, self.origin, self.extent,
                              self.i0, self.wts, self.Us, self.Ustar, self.Uf, self.scale, bd.fraction, 2.0 * rho,
                              0.5 / rho, self.FL, self.dF, bd.dV, self.normals, bd.a_g, self.F, self.T,
                              it == bd.iterations - 1)

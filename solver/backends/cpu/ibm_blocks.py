@@ -13,17 +13,20 @@ The surface points of a sphere reach only the nodes of a box around it, at most
    the boxes cover.
 3. `prepare_slabs`, in parallel over slabs of a few z-planes (`slab_width`): the force field and
    spread volumes cleared on the ranges the previous step covered, the point volumes spread
-   (row-sum scaling), and u* computed on the covered ranges.
+   (row-sum scaling), and u* computed on the covered ranges, written as records of four doubles
+   a node (u*'s components and the node's spread volume).
 4. `correct`, in parallel over spheres: u* (and the spread volumes) interpolated at the points
-   straight from the lattice, the correction computed, force and torque summed.
+   straight from the records (later passes: from the spread force field), the correction
+   computed, force and torque summed.
 5. `spread_slabs`, in parallel over slabs: the corrections spread, each slab by one thread from
    the points of the spheres whose box reaches it, a point once per slab (not once per plane).
 
 The 3-point kernel's interpolation and spreading (`_interp3`, `_spread3`) are unrolled on
 unsigned flat indices (numba tests a signed index for wrap-around at every access); other kernels
-take the general loops. Same products and order either way. u*'s moments (four nodes at a time)
-and the spreading onto a support row of three (three nodes at a time) run in the lanes of vector
-instructions (vector.py), each lane the scalar operations in their order: the same bits.
+take the general loops. Same products and order either way. u*'s moments (four nodes at a time),
+the first pass's interpolation (a node's record, its four values at a time) and the spreading
+onto a support row of three (three nodes at a time) run in the lanes of vector instructions
+(vector.py), each lane the scalar operations in their order: the same bits.
 
 Four parallel regions a step for one forcing pass (two more per further pass), each with the
 work of its points; no whole-grid scan, and a sphere that has not moved (a glued one) keeps its
@@ -46,7 +49,7 @@ from ..kernels.tables import CX, CY, CZ
 from .fluid import _gather_row, bounce_back
 from ..kernels.ibm import delta1, interp_point, point_force, sphere_total, surface_point
 from .ibm import _dealt
-from .vector import WIDTH, spread_lanes1, spread_lanes3, ustar_lanes
+from .vector import WIDTH, interp_records, spread_lanes1, spread_lanes3, ustar_records0, ustar_records1
 
 
 def block_size(radius: float, m: int) -> int:
@@ -386,7 +389,9 @@ def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin,
     cover_rows), the point volumes spread onto aux (when it has a component: row-sum scaling),
     and u* = (sum_q c_q f_q + g/2) / rho on the row ranges this step covers (cur), from the
     populations the next stream delivers (the reference's velocity_at_marked, same arithmetic, in
-    contiguous loops along the row)."""
+    contiguous loops along the row). u* is written as records, ustar (nz, ny, nx, 4): a node's
+    three components and its spread volume (0.0 without aux) side by side, so that the first
+    pass interpolates the four in the lanes of one vector (`correct`)."""
     nq, nz, ny, nx = h.shape
     na = aux.shape[0]
     n = porder.shape[0] // max(origin.shape[0], 1)
@@ -418,14 +423,17 @@ def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin,
                          z_periodic, bn, aux, af, ii, jj)
         buf = np.empty((nq, nx), dtype=h.dtype)
         for K in range(K0, K1):
-            _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar)
+            _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar, aux, af)
 
 
 @njit(cache=True, inline="always")
-def _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar):
-    """u* on the row ranges of plane K that this step covers (prepare_slabs)."""
+def _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar, aux, af):
+    """u* and the spread volumes as records on the row ranges of plane K that this step covers
+    (prepare_slabs; af: aux flat)."""
     nq, nz, ny, nx = h.shape
+    na = aux.shape[0]
     rows = buf.reshape(nq * nx)
+    rec = ustar.reshape(ustar.size)
     for j in range(ny):
         lo, hi = cur[0, K, j], cur[1, K, j]
         if lo >= hi:
@@ -437,17 +445,21 @@ def _ustar_plane(h, K, cur, buf, z_periodic, uwall, g, ustar):
             _gather_range(h, K, j, lo, hi, buf, z_periodic, uwall)
         # each node's moments, its populations summed in the order q = 0..18: WIDTH nodes at a
         # time in the lanes of vectors (vector.py), the rest of the range one by one (_moments_at)
-        u0, u1, u2 = ustar[0, K, j], ustar[1, K, j], ustar[2, K, j]
+        base = (K * ny + j) * nx
         i = lo
         while i + WIDTH <= hi:
-            ustar_lanes(rows, nx, i, u0, u1, u2, g[0], g[1], g[2])
+            if na > 0:
+                ustar_records1(rows, nx, i, rec, 4 * (base + i), af[0], base + i, g[0], g[1], g[2])
+            else:
+                ustar_records0(rows, nx, i, rec, 4 * (base + i), rec, 0, g[0], g[1], g[2])  # (vol not read)
             i += WIDTH
         for t in range(i, hi):
             r, mx, my, mz = _moments_at(buf, t)
             inv = 1.0 / (1.0 + r)
-            u0[t] = (mx + 0.5 * g[0]) * inv
-            u1[t] = (my + 0.5 * g[1]) * inv
-            u2[t] = (mz + 0.5 * g[2]) * inv
+            ustar[K, j, t, 0] = (mx + 0.5 * g[0]) * inv
+            ustar[K, j, t, 1] = (my + 0.5 * g[1]) * inv
+            ustar[K, j, t, 2] = (mz + 0.5 * g[2]) * inv
+            ustar[K, j, t, 3] = aux[0, K, j, t] if na > 0 else 0.0
 
 
 @njit(cache=True, inline="always")
@@ -534,9 +546,9 @@ def _run_from(v, m, n, out):
 
 
 @njit(cache=True, inline="always")
-def _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, na):
-    """The 3-point kernel's interpolation at point L of the flat fields uf (3 components) and,
-    when na > 0, af[0]: interp_point's products and order on unsigned indices (kk[a] < 0: a plane
+def _interp3(L, kk, ix, jy, wts, ny, nx, uf):
+    """The 3-point kernel's interpolation at point L of the flat field uf (3 components, the
+    spread force): interp_point's products and order on unsigned indices (kk[a] < 0: a plane
     beyond a wall)."""
     u0, u1, u2 = _wrap3(ix, nx)
     j0, j1, j2 = _wrap3(jy, ny)
@@ -544,7 +556,6 @@ def _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, na):
     s0 = 0.0
     s1 = 0.0
     s2 = 0.0
-    sa = 0.0
     for a in range(3):
         k = kk[a]
         if k < 0:
@@ -560,17 +571,17 @@ def _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, na):
                 s0 += d * uf[0, q]
                 s1 += d * uf[1, q]
                 s2 += d * uf[2, q]
-                if na > 0:
-                    sa += d * af[0, q]
-    return s0, s1, s2, sa
+    return s0, s1, s2
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf, scale, fraction, two_rho,
+def correct(field, ustar, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf, scale, fraction, two_rho,
             half_inv_rho, FL, dF, dV, normals, radius, F, T, last, nt):
-    """One direct-forcing correction per sphere (parallel). first: src is u*, interpolated into
-    Ustar, and aux (when it has a component) the spread point volumes, whose interpolation is the
-    row sum (scale = fraction / row sum); otherwise src is the spread force field, interpolated
+    """One direct-forcing correction per sphere (parallel). first: u* is interpolated into Ustar
+    from the records ustar (prepare_slabs), and where aux has a component (row-sum scaling) the
+    spread point volumes beside it, whose interpolation is the row sum (scale = fraction / row
+    sum): the four in the lanes of one vector for the 3-point kernel (vector.py, interp_records:
+    each lane the scalar sum, in its order); otherwise the spread force field is interpolated
     into Uf. Then dF = 2 rho s_L (Us - (u* + Uf / (2 rho))) (Uf = 0 on the first pass) and FL +=
     dF; with `last`, F and T on the sphere are minus the sum of FL dV (the reference's interpolate,
     correction and sphere_totals, same arithmetic, reading the lattice as the reference does)."""
@@ -578,9 +589,12 @@ def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf,
     n = normals.shape[0]
     m = wts.shape[2]
     na = aux.shape[0] if first else 0
-    nz, ny, nx = src.shape[1], src.shape[2], src.shape[3]
-    uf = src.reshape(3, nz * ny * nx)
-    af = aux.reshape(aux.shape[0], aux.shape[1] * aux.shape[2] * aux.shape[3])
+    nz, ny, nx = field.shape[1], field.shape[2], field.shape[3]
+    uf = field.reshape(3, nz * ny * nx)
+    rec = ustar.reshape(ustar.size)
+    ut = ustar.transpose((3, 0, 1, 2))  # the records as four fields (u*_x, u*_y, u*_z, volume), a view
+    wf = wts.reshape(wts.size)
+    uny, unx = np.uint64(ny), np.uint64(nx)
     for t in prange(nt):
         ii = np.empty(4, dtype=np.int64)  # per thread, not per point
         jj = np.empty(4, dtype=np.int64)
@@ -601,15 +615,21 @@ def correct(src, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf,
                     for a in range(m):
                         k = i0[L, 2] + a
                         kk[a] = k if 0 <= k < nz else -1
-                if m == 3:
-                    if na > 0:
-                        s0, s1, s2, sa = _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, 1)
-                    else:
-                        s0, s1, s2, sa = _interp3(L, kk, ix, jy, wts, ny, nx, uf, af, 0)
+                if m == 3 and first:
+                    c0, c1, c2 = _wrap3(ix, nx)
+                    j0, j1, j2 = _wrap3(jy, ny)
+                    s0, s1, s2, sa = interp_records(rec, kk, uny, unx, j0, j1, j2, c0, c1, c2, wf,
+                                                    np.uint64(L) * np.uint64(9))
+                elif m == 3:
+                    s0, s1, s2 = _interp3(L, kk, ix, jy, wts, ny, nx, uf)
+                    sa = 0.0
                 else:
                     _run_from(ix, m, nx, ii)
                     _run_from(jy, m, ny, jj)
-                    s0, s1, s2, sa = interp_point(src, aux, na, L, wts, ii, jj, kk, m)
+                    if first:
+                        s0, s1, s2, sa = interp_point(ut, ut[3:], na, L, wts, ii, jj, kk, m)
+                    else:
+                        s0, s1, s2, sa = interp_point(field, field, 0, L, wts, ii, jj, kk, m)
                 if first:
                     Ustar[L, 0] = s0
                     Ustar[L, 1] = s1

@@ -15,8 +15,8 @@ import numba
 import numpy as np
 import pytest
 
-from solver.backends.cpu.ibm_blocks import _moments_at, _spread3, _weights, block_size
-from solver.backends.cpu.vector import WIDTH, ustar_lanes
+from solver.backends.cpu.ibm_blocks import _moments_at, _spread3, _weights, _wrap3, block_size
+from solver.backends.cpu.vector import WIDTH, interp_records, ustar_records0, ustar_records1
 from solver.backends.kernels.tables import FCX, FCY, FCZ
 from solver.config.settings import Forcing
 from solver.fluid import Fluid
@@ -108,35 +108,81 @@ def test_u_star_moments_are_the_lattice_sums_bit_for_bit():
 
 
 @numba.njit(cache=True)
-def _lanes_over_row(buf, lo, g, out):
+def _lanes_over_row(buf, lo, g, vol, rec):
     rows = buf.reshape(buf.shape[0] * buf.shape[1])
     nx = buf.shape[1]
+    flat = rec.reshape(rec.size)
     i = lo
     while i + WIDTH <= nx:
-        ustar_lanes(rows, nx, i, out[0], out[1], out[2], g[0], g[1], g[2])
+        if vol.size > 0:
+            ustar_records1(rows, nx, i, flat, 4 * i, vol, i, g[0], g[1], g[2])
+        else:
+            ustar_records0(rows, nx, i, flat, 4 * i, flat, 0, g[0], g[1], g[2])
         i += WIDTH
     return i
 
 
+@pytest.mark.parametrize("volumes", [True, False], ids=["with-volumes", "without"])
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
-def test_u_star_in_vector_lanes_is_the_scalar_u_star_bit_for_bit(dtype):
-    """u* of WIDTH nodes at a time (vector.py, each lane the scalar's operations) against the
-    loop over the tables for every node, from every start offset of the lanes (unaligned
-    loads): the same bits, signed zeros included, also where the populations are float32
-    (widened before the float64 sums, as the scalar code widens them). A lane summing in
-    another order, or fusing a multiply-add, differs in the last bits of most nodes."""
+def test_u_star_in_vector_lanes_is_the_scalar_u_star_bit_for_bit(dtype, volumes):
+    """u* of WIDTH nodes at a time (vector.py, each lane the scalar's operations, written as
+    records u*_x, u*_y, u*_z, volume) against the loop over the tables for every node, from every
+    start offset of the lanes (unaligned loads): the same bits, signed zeros included, also where
+    the populations are float32 (widened before the float64 sums, as the scalar code widens
+    them), each node's volume (or 0.0) in its fourth place. A lane summing in another order, or
+    fusing a multiply-add, differs in the last bits of most nodes; a wrong transpose puts a
+    component or a volume at another node."""
     buf = _populations(5, 41, dtype)
     g = np.array([3e-6, -1e-7, -2e-5])
+    vol = np.random.default_rng(8).uniform(0.1, 2.0, buf.shape[1]) if volumes else np.zeros(0)
     for lo in range(WIDTH):
-        out = np.full((3, buf.shape[1]), np.nan)
-        end = _lanes_over_row(buf, lo, g, out)
+        rec = np.full((buf.shape[1], 4), np.nan)
+        end = _lanes_over_row(buf, lo, g, vol, rec)
         assert end > lo + 8 * WIDTH
         for i in range(lo, end):
             s = _loop_sums(buf, i)
             inv = 1.0 / (1.0 + s[0])
-            want = [(s[1 + c] + 0.5 * g[c]) * inv for c in range(3)]
-            assert out[:, i].tobytes() == np.array(want).tobytes(), (lo, i)
-        assert np.isnan(out[:, :lo]).all() and np.isnan(out[:, end:]).all()
+            want = [(s[1 + c] + 0.5 * g[c]) * inv for c in range(3)] + [vol[i] if volumes else 0.0]
+            assert rec[i].tobytes() == np.array(want).tobytes(), (lo, i)
+        assert np.isnan(rec[:lo]).all() and np.isnan(rec[end:]).all()
+
+
+@numba.njit(cache=True)
+def _interp_one(rec, kk, ix, jy, wts, L):
+    nz, ny, nx = rec.shape[0], rec.shape[1], rec.shape[2]
+    c0, c1, c2 = _wrap3(ix, nx)
+    j0, j1, j2 = _wrap3(jy, ny)
+    return interp_records(rec.reshape(rec.size), kk, np.uint64(ny), np.uint64(nx), j0, j1, j2, c0, c1, c2,
+                          wts.reshape(wts.size), np.uint64(L) * np.uint64(9))
+
+
+def test_interpolating_records_in_vector_lanes_is_the_scalar_sum_bit_for_bit():
+    """The 3-point interpolation of a point from records (four values a node in the lanes of one
+    vector) against the scalar sums of each of the four (weights z, y, x: d = (wz wy) wx, s += d
+    u, nodes plane, row, column, interp_point's order), at every x and y offset (supports that
+    wrap around and that do not) and with a plane beyond a wall left out: the same bits lane by
+    lane. Summing in another order, or a lane reading another node's component, changes them."""
+    rng = np.random.default_rng(13)
+    nz, ny, nx = 4, 5, 6
+    rec = rng.normal(0.0, 1e-2, (nz, ny, nx, 4))
+    rec[1, 2, :, 1] = -0.0
+    wts = rng.uniform(0.05, 0.7, (2, 3, 3))
+    L = 1
+    for kk in (np.array([0, 1, 2, 0]), np.array([-1, 0, 1, 0]), np.array([2, 3, -1, 0])):
+        for ix in range(nx):
+            for jy in range(ny):
+                want = [0.0] * 4
+                for a in range(3):
+                    if kk[a] < 0:
+                        continue
+                    for b in range(3):
+                        wzy = wts[L, 2, a] * wts[L, 1, b]
+                        for c in range(3):
+                            d = wzy * wts[L, 0, c]
+                            for lane in range(4):
+                                want[lane] += d * rec[kk[a], (jy + b) % ny, (ix + c) % nx, lane]
+                got = _interp_one(rec, kk, ix, jy, wts, L)
+                assert np.array(got).tobytes() == np.array(want).tobytes(), (kk, ix, jy)
 
 
 @numba.njit(cache=True)
