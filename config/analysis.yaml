@@ -31,4 +31,3 @@ protocol:
     steady:
       A: "averages from 99.06/gamma0 (its run to 301.2/gamma0, 228,000 steps; the window start is the profile's 100/gamma nominal, gamma0 0.94% below it)"
       B: "to 299.985/gamma0, averages from 99.995/gamma0 (225,000 steps; gamma0 0.005% below the nominal shear rate)"
-      S_Re0p12_rr4_th0p05: "to 199.25/gamma0, averages from 99.62/gamma0 over 99.62/gamma0 (150,000 steps, the paper's minimum at the nominal shear rate)"
