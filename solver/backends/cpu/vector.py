@@ -125,8 +125,8 @@ def interp_records(typingctx, rec, kk, ny, nx, j0, j1, j2, i0, i1, i2, wts, w0):
     if not (isinstance(rec, types.Array) and rec.ndim == 1 and rec.layout == "C" and rec.dtype == types.float64
             and isinstance(wts, types.Array) and wts.ndim == 1 and wts.layout == "C"
             and wts.dtype == types.float64 and isinstance(kk, types.Array) and kk.ndim == 1
-            and isinstance(kk.dtype, types.Integer)):
-        raise TypingError("interp_records takes flat float64 records and weights and integer planes")
+            and kk.dtype == types.int64):
+        raise TypingError("interp_records takes flat float64 records and weights and int64 planes")
     ret = types.UniTuple(types.float64, WIDTH)
     idx = types.uint64
     sig = ret(rec, kk, idx, idx, idx, idx, idx, idx, idx, idx, wts, idx)
@@ -141,12 +141,11 @@ def interp_records(typingctx, rec, kk, ny, nx, j0, j1, j2, i0, i1, i2, wts, w0):
         def weight(off):
             return builder.load(builder.gep(Wt.data, [builder.add(w0, ir.Constant(_I64, off))]))
 
-        kty = context.get_value_type(signature.args[1].dtype)
         acc = cgutils.alloca_once_value(builder, _splat(0.0))
         for a in range(3):
             k = builder.load(builder.gep(KK.data, [ir.Constant(_I64, a)]))
-            with builder.if_then(builder.icmp_signed(">=", k, ir.Constant(kty, 0))):
-                rk = builder.mul(builder.sext(k, _I64) if kty.width < 64 else k, ny_)
+            with builder.if_then(builder.icmp_signed(">=", k, ir.Constant(_I64, 0))):
+                rk = builder.mul(k, ny_)
                 wz = weight(6 + a)
                 for b in range(3):
                     wzy = builder.fmul(wz, weight(3 + b))

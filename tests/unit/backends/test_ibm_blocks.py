@@ -149,7 +149,7 @@ def test_u_star_in_vector_lanes_is_the_scalar_u_star_bit_for_bit(dtype, volumes)
 
 @numba.njit(cache=True)
 def _interp_one(rec, kk, ix, jy, wts, L):
-    nz, ny, nx = rec.shape[0], rec.shape[1], rec.shape[2]
+    ny, nx = rec.shape[1], rec.shape[2]
     c0, c1, c2 = _wrap3(ix, nx)
     j0, j1, j2 = _wrap3(jy, ny)
     return interp_records(rec.reshape(rec.size), kk, np.uint64(ny), np.uint64(nx), j0, j1, j2, c0, c1, c2,
