@@ -18,12 +18,12 @@ startup_minutes: 2       # numba compilation (first run on a node), bed and scen
 ms_per_step:
   cpu:
     smoke: 13            # a = 3: 242-330 spheres on 60 x 30 x 60 (quick has the same grid)
-    quick: 13            # book/measured/bench.json of 2026-12-20 (2-core EPYC): case B's coupled step 12.5 ms
+    quick: 10            # book/measured/bench.json of 2026-12-25 (2-core EPYC): case B's coupled step 9.8 ms (12.5 on 2026-12-20)
     quick_a4: 27         # case B's run (8906 steps in 306 s, 34 ms), 2026-12-16, x0.92, x0.86
     long: 13             # quick's numerics
-    steady: 21           # measured in production (2026-12-19/20, 2-core EPYC, 2 threads alone): A 20.1, B2 22.2, B+ 20 ms per step (the wider lubrication cutoff and the sampling cost more than the bench's quick step)
+    steady: 21           # measured in production (2026-12-19/20, 2-core EPYC, 2 threads alone): A 20.1, B2 22.2, B+ 20 ms per step (the wider lubrication cutoff and the sampling cost more than the bench's quick step); 2026-12-25, 2-core EPYC, A and B side by side with one thread each: 19.5 and 19.0
     steady_a4: 37        # steady's 21 x 1.74, the ratio of case B's coupled step at steady_a4 (80 x 40 x 80: 82.9, 83.5 ms) to steady (50.8, 44.6 ms) measured alternating in one run with Stepper.timed (2026-12-21, 2-core Xeon @ 2.00 GHz, 2 threads, rev b53fdf6; that machine's steps are 2-4x the EPYC's; ladder --cost --steps 20 there: 42.5 and 79-133 ms)
-    paper: 68            # a = 6: 286 spheres on 120 x 60 x 120; book/measured/bench.json of 2026-12-20 (2-core EPYC): case B's coupled step 67.8 ms (52 scaled from older machines before; B+: 330, B-: 242 spheres)
+    paper: 76            # a = 6: 286 spheres on 120 x 60 x 120; book/measured/bench.json of 2026-12-25 (2-core EPYC): case B's coupled step 76.4 ms, its fluid step a quarter dearer than 2026-12-20's (67.8 ms then; 52 scaled from older machines before; B+: 330, B-: 242 spheres)
   cuda:                  # unmeasured (no GPU at hand yet); the issue's target for case B at the paper's settings
     smoke: 1.0
     quick: 1.0
