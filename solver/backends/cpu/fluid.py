@@ -121,7 +121,7 @@ def _row_state(h, z, y, buf, z_periodic, uwall, g, use_field, field, rows):
     _row_moments(buf, rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6])
 
 
-@njit(parallel=True, boundscheck=False)
+@njit(parallel=True, boundscheck=False, cache=True)
 def moments(h, z_periodic, uwall, g, use_field, field, rho_out, u_out):
     """Density and velocity of the pre-collision state that the next stream gives, i.e. the
     macroscopic fields at the time the post-collision h was stored for, advanced by the stream.
@@ -140,7 +140,7 @@ def moments(h, z_periodic, uwall, g, use_field, field, rho_out, u_out):
                 u_out[2, z, y, x] = uz[x]
 
 
-@njit(parallel=True, boundscheck=False)
+@njit(parallel=True, boundscheck=False, cache=True)
 def equilibrium(rho, u, h_out):
     """h = feq(rho, u) - w (second-order equilibrium), used for initial conditions."""
     nq, nz, ny, nx = h_out.shape

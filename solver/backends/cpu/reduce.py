@@ -8,7 +8,7 @@ from numba import njit, prange
 from ..kernels.reduce import residual, total, unstable  # noqa: F401  (the host reductions, shared)
 
 
-@njit(parallel=True, boundscheck=False)
+@njit(parallel=True, boundscheck=False, cache=True)
 def stability(rho, u, umax):
     """Count cells whose density or velocity is non-finite or whose speed exceeds umax
     (kernels/reduce.py::unstable; no fastmath here, so that NaN is caught)."""
