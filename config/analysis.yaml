@@ -26,8 +26,7 @@ protocol:
   margin: 0.01
   # Stored runs measured short of it (a strict expected failure each, its reason the values), so
   # that the run made again shows as an unexpected pass. Their steps were planned from the
-  # nominal shear rate; the measured gamma0 came out 0.005-0.94% lower.
+  # nominal shear rate; the measured gamma0 came out 0.005% lower (A's, 0.94% lower, has been made again).
   short:
     steady:
-      A: "averages from 99.06/gamma0 (its run to 301.2/gamma0, 228,000 steps; the window start is the profile's 100/gamma nominal, gamma0 0.94% below it)"
       B: "to 299.985/gamma0, averages from 99.995/gamma0 (225,000 steps; gamma0 0.005% below the nominal shear rate)"
