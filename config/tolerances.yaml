@@ -38,6 +38,7 @@ k_star_mean:
       B2: "case B2 at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: k* trend -0.20 +- 0.45, flux trend +0.02 +- 0.29, n_eff 58 and 27): <k*> 3.23e-4 +- 0.38e-4 against the paper's 5.52e-4 (-41%; tolerance 15% + 2 s.e. = 29%); case B at the same rung 4.87e-4 +- 0.56e-4 (-25%): our two realizations differ by 34% (B2/B 0.66), the paper's by 15% (0.85)"
     steady_a4:
       B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): <k*> 3.56e-4 +- 0.57e-4 against the paper's 6.48e-4 (-45%; tolerance 33%), further from the paper than a = 3 (steady: 4.87e-4 over 100-300/gamma0, 5.0e-4 over 100-200/gamma0)"
+      B2: "case B2 at steady_a4 (a = 4, to 202.9/gamma0, window 101.5-202.9/gamma0, developed by the criterion: k* trend +0.72 +- 0.46, flux trend +0.45 +- 0.16, n_eff 29 and 23): <k*> 3.36e-4 +- 0.47e-4 against the paper's 5.52e-4 (-39%; tolerance 32%), as at a = 3 (steady: 3.23e-4, -41%); B at a = 4 3.56e-4: our two realizations agree at a = 4 (B2/B 0.94), where at a = 3 they differ by 34%"
   unsupported: >
     a quick run ends while the bed's k* still grows (k_star_drift 0.8-1.1 over the window in every
     Re 0.12 run, limit 0.25): measured 30% (B) and 11% (B2) of the paper's
@@ -52,6 +53,7 @@ k_star_std:
       B2: "case B2 at steady (a = 3, window 100-300/gamma0, developed): RMS of k* 3.21e-4 against the paper's 5.13e-4 (-37%; tolerance 15%); case B 4.53e-4 (-13%)"
     steady_a4:
       B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): RMS of k* 3.64e-4 against the paper's 5.19e-4 (-30%; tolerance 15%); a = 3 (steady) 4.53e-4 (-13%)"
+      B2: "case B2 at steady_a4 (a = 4, to 202.9/gamma0, window 101.5-202.9/gamma0, developed): RMS of k* 2.89e-4 against the paper's 5.13e-4 (-44%; tolerance 15%); a = 3 (steady) 3.21e-4 (-37%)"
   unsupported: as k_star_mean (measured 22% and 1% of the paper's)
 total_k_star_mean:
   paper: 0.35
