@@ -3,7 +3,8 @@
 Four parallel regions a step for one forcing pass, two more for each further pass:
 
 1. `ibm_points` (per sphere): the points, their supports and weights, each sphere's box and its
-   points in the order of their support's first plane (a glued sphere keeps what it had);
+   points in the order of their support's first plane, stored in that order for the kernels
+   below (a glued sphere keeps what it had);
 2. the spheres bucketed by their box's first plane, as the points are by their support's (a box
    being a support of bn planes), so that a plane finds the boxes that may cover it, and the
    x-range of each lattice row the boxes cover (serial, small);
@@ -37,6 +38,9 @@ class BlockForcing:
         self.X, self.Us, self.Ustar, self.Uf, self.FL, self.dF = (np.empty((N, 3)) for _ in range(6))
         self.i0 = np.empty((N, 3), dtype=np.int64)
         self.wts = np.empty((N, 3, bd.m))
+        # every per-point array is by slot, a sphere's points in the order of their support's first
+        # plane (ibm_points): the point of each slot
+        self.porder = np.empty(N, dtype=np.int64)
         self.scale = np.ones(N)  # plain forcing scales every point by 1; row-sum scaling fills it each step
         self.F = np.empty((n_spheres, 3))
         self.T = np.empty((n_spheres, 3))
@@ -45,8 +49,6 @@ class BlockForcing:
         self.extent = np.zeros((n_spheres, 3), dtype=np.int64)
         self.sorder = np.empty(n_spheres, dtype=np.int64)
         self.sstarts = np.empty((nz if fluid.z_periodic else nz + bn - 1) + 1, dtype=np.int64)
-        # each sphere's points by the first plane of their support
-        self.porder = np.empty(N, dtype=np.int64)
         self.pstart = np.zeros((n_spheres, bn + 1), dtype=np.int64)
         # position and velocities of each sphere at the last step (unchanged: reuse its points)
         self.last_state = np.full((n_spheres, 9), np.nan)
@@ -75,18 +77,18 @@ class BlockForcing:
     def ibm_cover_rows(self, *args):
         KB.cover_rows(*args)
 
-    def ibm_prepare(self, h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic,
-                    bn, uwall, g, ustar):
+    def ibm_prepare(self, h, prev, cur, field, aux, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn,
+                    uwall, g, ustar):
         nt = numba.get_num_threads()
-        KB.prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts,
-                         z_periodic, bn, uwall, g, ustar, KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
+        KB.prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn,
+                         uwall, g, ustar, KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
 
     def ibm_correct(self, *args):
         KB.correct(*args, numba.get_num_threads())
 
-    def ibm_spread(self, F_, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field):
+    def ibm_spread(self, F_, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn, field):
         nt = numba.get_num_threads()
-        KB.spread_slabs(F_, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field,
+        KB.spread_slabs(F_, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn, field,
                         KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
 
     # ------------------------------------------------------------------ the step
@@ -103,19 +105,24 @@ class BlockForcing:
                                      f"positions {x[self.extent[:, 0] == 0].tolist()[:4]}")
         self.bucket_by_plane(self.origin, self.bn, fluid.nz, zp, self.sorder, self.sstarts)
         self.ibm_cover_rows(self.origin, self.extent, fluid.nx, zp, cur)
-        boxes = (self.i0, self.wts, self.porder, self.pstart, self.origin, self.extent, self.sorder, self.sstarts, zp,
-                 self.bn)
+        boxes = (self.i0, self.wts, self.pstart, self.origin, self.extent, self.sorder, self.sstarts, zp, self.bn)
         self.ibm_prepare(fluid.h, prev, cur, fluid.field, self.aux, bd.dV, *boxes, fluid.uwall, fluid.g, self.ustar)
         self.rows_covered.reverse()  # this step's rows are the next step's previous ones
         for it in range(bd.iterations):
             self.ibm_correct(fluid.field, self.ustar, self.aux, it == 0, zp, self.origin, self.extent,
                              self.i0, self.wts, self.Us, self.Ustar, self.Uf, self.scale, bd.fraction, 2.0 * rho,
-                             0.5 / rho, self.FL, self.dF, bd.dV, self.normals, bd.a_g, self.F, self.T,
+                             0.5 / rho, self.FL, self.dF, self.porder, bd.dV, self.normals, bd.a_g, self.F, self.T,
                              it == bd.iterations - 1)
             self.ibm_spread(self.dF, bd.dV, *boxes, fluid.field)
         res = None
         if residual:
-            # the point-by-point interpolation reads the same supports (i0, wts)
+            # the point-by-point interpolation reads the same supports (i0, wts); the residual sums
+            # over the points in their order, so what it reads leaves the slots
             K.interpolate(fluid.field, self.none, self.i0, self.wts, zp, self.Uf, self.none_out)
-            res = reduce.residual(self.Us, self.Ustar, self.Uf, 0.5 / rho)
+            by_point = []
+            for a in (self.Us, self.Ustar, self.Uf):
+                b = np.empty_like(a)
+                b[self.porder] = a
+                by_point.append(b)
+            res = reduce.residual(*by_point, 0.5 / rho)
         return self.F.copy(), self.T.copy(), res

@@ -7,7 +7,9 @@ The surface points of a sphere reach only the nodes of a box around it, at most
 
 1. `points_and_boxes`, in parallel over spheres: surface positions and velocities, support
    indices and weights, the box of each sphere (the smallest that holds its supports) and its
-   points sorted by the first plane of their support.
+   points sorted by the first plane of their support, each point computed into a slot in that
+   order: the kernels below read and write a point in its slot, so that the points a plane
+   visits lie side by side in memory, not scattered over the sphere's.
 2. The spheres sorted by the first plane of their box (the reference's bucket_by_plane, a box
    being a support of bn planes), and `cover_rows` (serial) the x-range of every lattice row
    the boxes cover.
@@ -64,9 +66,12 @@ def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, orig
                      nt):
     """Per sphere (parallel): X, Us = u_p + w_p x (X - x_p), first support index and 1-D weights of
     every point (the reference's surface_state; the weights of its support_weights, the 3-point
-    kernel's from one square root per direction, `_weights`), the box origin and extent, and the
-    sphere's points sorted by the first plane of their support (porder[pstart[s, l]:pstart[s, l+1]]
-    start at box plane l; the spreading visits a plane's points only). A sphere whose position and
+    kernel's from one square root per direction, `_weights`), the box origin and extent, each
+    point stored in a slot of its sphere's n, the slots in the order of the point's support's
+    first plane (stably): slot q holds point porder[q] (L = s n + p), slots pstart[s, l] ..
+    pstart[s, l + 1] - 1 the points whose support starts at box plane l (the spreading visits a
+    plane's points only, and finds them side by side in memory). X, Us, i0 and wts are by slot,
+    as is everything the kernels after this one compute per point. A sphere whose position and
     velocities equal those of the previous call (last_state, (ns, 9); a glued sphere) keeps what
     that call computed. Returns the number of spheres with a non-finite position or a box wider
     than bn: those are left out (extent 0)."""
@@ -86,53 +91,71 @@ def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, orig
                 last_state[s, 6 + d] = wc[s, d]
             if same:
                 continue
-            lo0 = lo1 = lo2 = 1 << 62
-            hi0 = hi1 = hi2 = -(1 << 62)
+            # the first planes first (the sort needs them all): X_z as surface_point makes it
+            lo2 = 1 << 62
+            hi2 = -(1 << 62)
             for p in range(n):
-                L = s * n + p
-                surface_point(s, p, L, xc, vc, wc, normals, radius, X, Us)
+                fz = _first_plane(xc[s, 2], radius, normals[p, 2], hw)
+                lo2 = min(lo2, fz)
+                hi2 = max(hi2, fz)
+            origin[s, 2] = lo2
+            if not (abs(xc[s, 2]) < 1e15) or hi2 - lo2 + m > bn:
+                extent[s, 0] = extent[s, 1] = extent[s, 2] = 0
+                bad += 1
+                continue
+            # counting sort of the sphere's points by their support's first box plane; each point
+            # computed straight into its slot
+            for l in range(bn + 1):
+                pstart[s, l] = 0
+            for p in range(n):
+                pstart[s, _first_plane(xc[s, 2], radius, normals[p, 2], hw) - lo2 + 1] += 1
+            for l in range(bn):
+                pstart[s, l + 1] += pstart[s, l]
+            lo0 = lo1 = 1 << 62
+            hi0 = hi1 = -(1 << 62)
+            finite = True
+            for p in range(n):
+                l = _first_plane(xc[s, 2], radius, normals[p, 2], hw) - lo2
+                q = s * n + pstart[s, l]
+                pstart[s, l] += 1
+                porder[q] = s * n + p
+                surface_point(s, p, q, xc, vc, wc, normals, radius, X, Us)
                 for d in range(3):
-                    c = X[L, d] - 0.5
+                    c = X[q, d] - 0.5
                     if not (abs(c) < 1e15):
                         c = 0.0  # non-finite: any index; the sphere is refused below
-                        bad += 1
-                        lo0 = -(1 << 40)
+                        finite = False
                     first = int(math.ceil(c - hw))
-                    i0[L, d] = first
-                    _weights(first - c, kind, m, wts, L, d)
-                lo0 = min(lo0, i0[L, 0])
-                lo1 = min(lo1, i0[L, 1])
-                lo2 = min(lo2, i0[L, 2])
-                hi0 = max(hi0, i0[L, 0])
-                hi1 = max(hi1, i0[L, 1])
-                hi2 = max(hi2, i0[L, 2])
+                    i0[q, d] = first
+                    _weights(first - c, kind, m, wts, q, d)
+                lo0 = min(lo0, i0[q, 0])
+                lo1 = min(lo1, i0[q, 1])
+                hi0 = max(hi0, i0[q, 0])
+                hi1 = max(hi1, i0[q, 1])
+            for l in range(bn, 0, -1):
+                pstart[s, l] = pstart[s, l - 1]
+            pstart[s, 0] = 0
             e0, e1, e2 = hi0 - lo0 + m, hi1 - lo1 + m, hi2 - lo2 + m
             origin[s, 0] = lo0
             origin[s, 1] = lo1
-            origin[s, 2] = lo2
-            if e0 > bn or e1 > bn or e2 > bn:
+            if not finite or e0 > bn or e1 > bn:
                 extent[s, 0] = extent[s, 1] = extent[s, 2] = 0
                 bad += 1
                 continue
             extent[s, 0] = e0
             extent[s, 1] = e1
             extent[s, 2] = e2
-            # counting sort of the sphere's points by their support's first box plane
-            for l in range(bn + 1):
-                pstart[s, l] = 0
-            for p in range(n):
-                pstart[s, i0[s * n + p, 2] - lo2 + 1] += 1
-            for l in range(bn):
-                pstart[s, l + 1] += pstart[s, l]
-            for p in range(n):
-                L = s * n + p
-                l = i0[L, 2] - lo2
-                porder[s * n + pstart[s, l]] = L
-                pstart[s, l] += 1
-            for l in range(bn, 0, -1):
-                pstart[s, l] = pstart[s, l - 1]
-            pstart[s, 0] = 0
     return bad
+
+
+@njit(cache=True, inline="always")
+def _first_plane(xz, radius, nz, hw):
+    """The first plane of the support of a point at height xz + radius nz (surface_point's X_z,
+    the same operations; a non-finite height gives any plane: its sphere is refused)."""
+    c = (xz + radius * nz) - 0.5
+    if not (abs(c) < 1e15):
+        c = 0.0
+    return int(math.ceil(c - hw))
 
 
 @njit(cache=True)
@@ -178,11 +201,11 @@ def _weights(r0, kind, m, wts, L, d):
 
 
 @njit(cache=True, inline="always")
-def _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field):
+def _spread_plane(K, F, dV, i0, wts, pstart, n, origin, extent, order, starts, z_periodic, bn, field):
     """field[:, K] += what the points spread onto plane K: the spheres whose box covers K in bucket
     order (first plane, then index), a sphere's points by their support's first plane (then
-    index). field has 3 components (F the point forces, spread as F dV) or one (the point volumes
-    dV, F not read)."""
+    index), i.e. in the order of their slots (points_and_boxes; F, i0, wts by slot). field has 3
+    components (F the point forces, spread as F dV) or one (the point volumes dV, F not read)."""
     nc, nz, ny, nx = field.shape
     m = wts.shape[2]
     nd = min(bn, nz) if z_periodic else bn
@@ -203,7 +226,7 @@ def _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, s
                 for lz in range(max(0, l - m + 1), min(l, bn - 1) + 1):
                     a = l - lz
                     for q in range(pstart[s, lz], pstart[s, lz + 1]):
-                        L = porder[s * n + q]
+                        L = s * n + q
                         f0, f1, f2 = point_force(F, L, dV, nc)
                         j = oyw + i0[L, 1] - origin[s, 1]
                         while j >= ny:
@@ -293,11 +316,11 @@ def _spread3(L, K0, K1, kb, ix, jy, f0, f1, f2, nc, wts, wf, ny, nx, ff):
 
 
 @njit(cache=True, inline="always")
-def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field,
+def _spread_slab(K0, K1, F, dV, i0, wts, pstart, n, origin, extent, order, starts, z_periodic, bn, field,
                  ff, ii, jj):
     """field[:, K0:K1] += what the points spread there, a node's terms in the order of the plane
     kernel (_spread_plane): spheres by their box's first plane (unwrapped from K0 - bn + 1) and
-    index, a sphere's points by their support's first plane and index. Each point is visited
+    index, a sphere's points by their support's first plane and index (their slots). Each point is visited
     once per slab instead of once per plane. field has 3 components (F dV) or one (dV); ff is
     its flat view."""
     nc, nz, ny, nx = field.shape
@@ -319,7 +342,7 @@ def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, orde
             oxw = origin[s, 0] % nx
             oyw = origin[s, 1] % ny
             for q in range(pstart[s, lzlo], pstart[s, lzhi + 1]):
-                L = porder[s * n + q]
+                L = s * n + q
                 f0, f1, f2 = point_force(F, L, dV, nc)
                 ix = oxw + i0[L, 0] - origin[s, 0]
                 jy = oyw + i0[L, 1] - origin[s, 1]
@@ -349,24 +372,24 @@ def _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, orde
 
 
 @njit(cache=True, inline="always")
-def _spread_into(K0, K1, w, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field,
+def _spread_into(K0, K1, w, F, dV, i0, wts, pstart, n, origin, extent, order, starts, z_periodic, bn, field,
                  ff, ii, jj):
     """field[:, K0:K1] += what the points spread there: a slab at once (w > 0), or plane by plane
     (w = 0, a periodic side too short for slabs: slab_width)."""
     if w > 0:
-        _spread_slab(K0, K1, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn,
+        _spread_slab(K0, K1, F, dV, i0, wts, pstart, n, origin, extent, order, starts, z_periodic, bn,
                      field, ff, ii, jj)
     else:
         for K in range(K0, K1):
-            _spread_plane(K, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts, z_periodic, bn, field)
+            _spread_plane(K, F, dV, i0, wts, pstart, n, origin, extent, order, starts, z_periodic, bn, field)
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def spread_slabs(F, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn, field, w, nt):
+def spread_slabs(F, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn, field, w, nt):
     """field += the point forces F spread, in parallel over slabs of w planes (slab_width; w = 0:
     single planes), each written by one thread. Every w gives the same sums, bit for bit."""
     nc, nz, ny, nx = field.shape
-    n = porder.shape[0] // max(origin.shape[0], 1)
+    n = i0.shape[0] // max(origin.shape[0], 1)
     ff = field.reshape(nc, nz * ny * nx)
     W = max(w, 1)
     nslab = (nz + W - 1) // W
@@ -377,12 +400,12 @@ def spread_slabs(F, dV, i0, wts, porder, pstart, origin, extent, order, starts, 
             continue
         ii = np.empty(4, dtype=np.int64)
         jj = np.empty(4, dtype=np.int64)
-        _spread_into(S * W, min(nz, S * W + W), w, F, dV, i0, wts, porder, pstart, n, origin, extent, order, starts,
+        _spread_into(S * W, min(nz, S * W + W), w, F, dV, i0, wts, pstart, n, origin, extent, order, starts,
                      z_periodic, bn, field, ff, ii, jj)
 
 
 @njit(cache=True, parallel=True, boundscheck=False)
-def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin, extent, order, starts, z_periodic, bn,
+def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn,
                   uwall, g, ustar, w, nt):
     """Per slab of w planes (parallel; slab_width, w = 0: single planes): field and aux cleared on
     the row ranges the previous step covered (prev, left uncovered for the next step's
@@ -394,7 +417,7 @@ def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin,
     pass interpolates the four in the lanes of one vector (`correct`)."""
     nq, nz, ny, nx = h.shape
     na = aux.shape[0]
-    n = porder.shape[0] // max(origin.shape[0], 1)
+    n = i0.shape[0] // max(origin.shape[0], 1)
     af = aux.reshape(na, nz * ny * nx)
     W = max(w, 1)
     nslab = (nz + W - 1) // W
@@ -419,7 +442,7 @@ def prepare_slabs(h, prev, cur, field, aux, dV, i0, wts, porder, pstart, origin,
             ii = np.empty(4, dtype=np.int64)
             jj = np.empty(4, dtype=np.int64)
             # (the point forces are not read for a one-component field: any 2-D float array)
-            _spread_into(K0, K1, w, wts[:, 0], dV, i0, wts, porder, pstart, n, origin, extent, order, starts,
+            _spread_into(K0, K1, w, wts[:, 0], dV, i0, wts, pstart, n, origin, extent, order, starts,
                          z_periodic, bn, aux, af, ii, jj)
         buf = np.empty((nq, nx), dtype=h.dtype)
         for K in range(K0, K1):
@@ -576,7 +599,7 @@ def _interp3(L, kk, ix, jy, wts, ny, nx, uf):
 
 @njit(cache=True, parallel=True, boundscheck=False)
 def correct(field, ustar, aux, first, z_periodic, origin, extent, i0, wts, Us, Ustar, Uf, scale, fraction, two_rho,
-            half_inv_rho, FL, dF, dV, normals, radius, F, T, last, nt):
+            half_inv_rho, FL, dF, porder, dV, normals, radius, F, T, last, nt):
     """One direct-forcing correction per sphere (parallel). first: u* is interpolated into Ustar
     from the records ustar (prepare_slabs), and where aux has a component (row-sum scaling) the
     spread point volumes beside it, whose interpolation is the row sum (scale = fraction / row
@@ -584,7 +607,10 @@ def correct(field, ustar, aux, first, z_periodic, origin, extent, i0, wts, Us, U
     each lane the scalar sum, in its order); otherwise the spread force field is interpolated
     into Uf. Then dF = 2 rho s_L (Us - (u* + Uf / (2 rho))) (Uf = 0 on the first pass) and FL +=
     dF; with `last`, F and T on the sphere are minus the sum of FL dV (the reference's interpolate,
-    correction and sphere_totals, same arithmetic, reading the lattice as the reference does)."""
+    correction and sphere_totals, same arithmetic, reading the lattice as the reference does).
+    Every per-point array is by slot (points_and_boxes) but FL, which is by point (the point of
+    slot q is porder[q]), so that the sums over a sphere's points run in their order, as the
+    reference's do."""
     ns = origin.shape[0]
     n = normals.shape[0]
     m = wts.shape[2]
@@ -648,13 +674,14 @@ def correct(field, ustar, aux, first, z_periodic, origin, extent, i0, wts, Us, U
                 dF[L, 0] = f0
                 dF[L, 1] = f1
                 dF[L, 2] = f2
+                P = porder[L]
                 if first:
-                    FL[L, 0] = 0.0 + f0
-                    FL[L, 1] = 0.0 + f1
-                    FL[L, 2] = 0.0 + f2
+                    FL[P, 0] = 0.0 + f0
+                    FL[P, 1] = 0.0 + f1
+                    FL[P, 2] = 0.0 + f2
                 else:
-                    FL[L, 0] += f0
-                    FL[L, 1] += f1
-                    FL[L, 2] += f2
+                    FL[P, 0] += f0
+                    FL[P, 1] += f1
+                    FL[P, 2] += f2
             if last:
                 sphere_total(s, FL, dV, normals, radius, F, T)

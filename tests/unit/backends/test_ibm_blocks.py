@@ -295,3 +295,24 @@ def test_every_slab_width_spreads_the_same_bits(monkeypatch, kernel, z_periodic)
         for a, b in zip(runs[0], runs[w]):
             assert all(np.array_equal(p, q) for p, q in zip(a, b)), w
     assert np.count_nonzero(runs[0][-1][3]) > 0
+
+
+def test_each_sphere_s_points_are_stored_in_the_order_of_their_first_plane():
+    """The slots of a sphere hold each of its points once, in the order of their support's first
+    plane and, within a plane, of their index (the order the spreading sums them in), and what is
+    stored in a slot is its point's: the position and support of point porder[q]."""
+    _, ib = _run(True, {"iterations": 1, "scaling": "row_sum"}, False, steps=1)
+    bf = ib.step
+    n = len(bf.normals)
+    for s in range(len(X)):
+        pts = bf.porder[s * n:(s + 1) * n]
+        assert sorted(pts) == list(range(s * n, (s + 1) * n))
+        planes = bf.i0[s * n:(s + 1) * n, 2]
+        assert np.all(np.diff(planes) >= 0)
+        same = np.diff(planes) == 0
+        assert np.all(np.diff(pts)[same] > 0)
+        p = pts - s * n
+        np.testing.assert_array_equal(bf.X[s * n:(s + 1) * n], X[s] + ib.a_g * bf.normals[p])
+        assert np.all(bf.pstart[s, 1:] >= bf.pstart[s, :-1])
+        for l in range(bf.bn):
+            assert np.all(planes[bf.pstart[s, l]:bf.pstart[s, l + 1]] == bf.origin[s, 2] + l)
