@@ -25,8 +25,7 @@ protocol:
   # scene measured (python -m workflow.plan protocol), with this fraction to spare
   margin: 0.01
   # Stored runs measured short of it (a strict expected failure each, its reason the values), so
-  # that the run made again shows as an unexpected pass. Their steps were planned from the
-  # nominal shear rate; the measured gamma0 came out 0.005% lower (A's, 0.94% lower, has been made again).
-  short:
-    steady:
-      B: "to 299.985/gamma0, averages from 99.995/gamma0 (225,000 steps; gamma0 0.005% below the nominal shear rate)"
+  # that the run made again shows as an unexpected pass. None now: the runs planned from the
+  # nominal shear rate whose measured gamma0 came out lower (A by 0.94%, B by 0.005%, B-, B+ and
+  # theta 0.05) have been made again from it.
+  short: {}

@@ -35,9 +35,9 @@ k_star_mean:
   reason: 15% between bed realizations (Fig. 6), twice for two runs
   disagrees:
     steady:
-      B2: "case B2 at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: k* trend -0.20 +- 0.45, flux trend +0.02 +- 0.29, n_eff 58 and 27): <k*> 3.23e-4 +- 0.38e-4 against the paper's 5.52e-4 (-41%; tolerance 15% + 2 s.e. = 29%); case B at the same rung 4.87e-4 +- 0.56e-4 (-25%): our two realizations differ by 34% (B2/B 0.66), the paper's by 15% (0.85)"
+      B2: "case B2 at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: k* trend -0.20 +- 0.45, flux trend +0.02 +- 0.29, n_eff 58 and 27): <k*> 3.23e-4 +- 0.38e-4 against the paper's 5.52e-4 (-41%; tolerance 15% + 2 s.e. = 29%); case B at the same rung 4.93e-4 +- 0.47e-4 (-24%, to 303/gamma0, window 101-303/gamma0): our two realizations differ by 34% (B2/B 0.66), the paper's by 15% (0.85)"
     steady_a4:
-      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): <k*> 3.56e-4 +- 0.57e-4 against the paper's 6.48e-4 (-45%; tolerance 33%), further from the paper than a = 3 (steady: 4.87e-4 over 100-300/gamma0, 5.0e-4 over 100-200/gamma0)"
+      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): <k*> 3.56e-4 +- 0.57e-4 against the paper's 6.48e-4 (-45%; tolerance 33%), further from the paper than a = 3 (steady: 4.93e-4 over 101-303/gamma0, 5.0e-4 over 100-200/gamma0)"
       B2: "case B2 at steady_a4 (a = 4, to 202.9/gamma0, window 101.5-202.9/gamma0, developed by the criterion: k* trend +0.72 +- 0.46, flux trend +0.45 +- 0.16, n_eff 29 and 23): <k*> 3.36e-4 +- 0.47e-4 against the paper's 5.52e-4 (-39%; tolerance 32%), as at a = 3 (steady: 3.23e-4, -41%); B at a = 4 3.56e-4: our two realizations agree at a = 4 (B2/B 0.94), where at a = 3 they differ by 34%"
   unsupported: >
     a quick run ends while the bed's k* still grows (k_star_drift 0.8-1.1 over the window in every
@@ -50,9 +50,9 @@ k_star_std:
   reason: as k_star_mean
   disagrees:
     steady:
-      B2: "case B2 at steady (a = 3, window 100-300/gamma0, developed): RMS of k* 3.21e-4 against the paper's 5.13e-4 (-37%; tolerance 15%); case B 4.53e-4 (-13%)"
+      B2: "case B2 at steady (a = 3, window 100-300/gamma0, developed): RMS of k* 3.21e-4 against the paper's 5.13e-4 (-37%; tolerance 15%); case B 4.51e-4 (-13%)"
     steady_a4:
-      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): RMS of k* 3.64e-4 against the paper's 5.19e-4 (-30%; tolerance 15%); a = 3 (steady) 4.53e-4 (-13%)"
+      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): RMS of k* 3.64e-4 against the paper's 5.19e-4 (-30%; tolerance 15%); a = 3 (steady) 4.51e-4 (-13%)"
       B2: "case B2 at steady_a4 (a = 4, to 202.9/gamma0, window 101.5-202.9/gamma0, developed): RMS of k* 2.89e-4 against the paper's 5.13e-4 (-44%; tolerance 15%); a = 3 (steady) 3.21e-4 (-37%)"
   unsupported: as k_star_mean (measured 22% and 1% of the paper's)
 total_k_star_mean:
@@ -66,7 +66,7 @@ total_k_star_mean:
       B_minus: "case B- at steady (a = 3, to 202/gamma0, window 101-202/gamma0) is not developed: k* trend +1.63 +- 0.60, flux trend +0.88 +- 0.33 of their means (limit 0.5), n_eff 9.9 and 9.7 (at least 10); by 20/gamma0 blocks its flux is 0.027-0.036 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): n_p <k*> 0.144 +- 0.031 against the paper's 0.290 (-50%; tolerance 15% + 2 s.e. = 36%)"
       B_plus: "case B+ at steady (a = 3, to 202/gamma0, window 101-202/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend -0.00 +- 0.33, n_eff 46 and 22): n_p <k*> 0.085 +- 0.011 against the paper's 0.168 (-50%; tolerance 15% + 2 s.e. = 28%); B at the same rung 25% low, B- 50% low"
     steady_a4:
-      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): n_p <k*> 0.102 +- 0.016 against the paper's 0.185 (-45%; tolerance 33%); a = 3 (steady) 0.139 (-25%)"
+      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): n_p <k*> 0.102 +- 0.016 against the paper's 0.185 (-45%; tolerance 33%); a = 3 (steady) 0.141 (-24%)"
   unsupported: as k_star_mean (measured 11-30% of the paper's for B-, B, B+)
 total_k_star_rms:
   paper: 0.35
@@ -79,7 +79,7 @@ total_k_star_rms:
       B_minus: "case B- at steady (a = 3, to 202/gamma0, window 101-202/gamma0) is not developed: k* trend +1.63 +- 0.60, flux trend +0.88 +- 0.33 of their means (limit 0.5), n_eff 9.9 and 9.7 (at least 10); by 20/gamma0 blocks its flux is 0.027-0.036 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): RMS of n_p k* 0.123 against the paper's 0.148 (-17%; tolerance 15%)"
       B_plus: "case B+ at steady (a = 3, to 202/gamma0, window 101-202/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend -0.00 +- 0.33, n_eff 46 and 22): RMS of n_p k* 0.072 against the paper's 0.158 (-55%; tolerance 15%)"
     steady_a4:
-      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): RMS of n_p k* 0.104 against the paper's 0.148 (-30%; tolerance 15%); a = 3 (steady) 0.130 (-12%)"
+      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): RMS of n_p k* 0.104 against the paper's 0.148 (-30%; tolerance 15%); a = 3 (steady) 0.129 (-13%)"
   unsupported: as k_star_mean (measured 8-22% of the paper's)
 solids_flow_rate:
   paper: 0.30
@@ -92,11 +92,11 @@ solids_flow_rate:
     fresh bed, 6.7/gamma0 into the run)
   disagrees:
     steady:
-      B: "case B at steady (a = 3, to 300/gamma0, window 100-300/gamma0, developed by the criterion: flux trend -0.07 +- 0.22, n_eff 38): phi' 0.0203 +- 0.0012 against the paper's 0.0326 (-38%; tolerance 20% + 2 s.e. = 28%); over 100-200/gamma0 (the paper's minimum) 0.0218 +- 0.0011 (-33%)"
+      B: "case B at steady (a = 3, to 303/gamma0, window 101-303/gamma0, developed by the criterion: flux trend -0.07 +- 0.22, n_eff 38): phi' 0.0203 +- 0.0011 against the paper's 0.0326 (-38%; tolerance 20% + 2 s.e. = 27%); over 100-200/gamma0 (the paper's minimum) 0.0218 +- 0.0011 (-33%)"
       B_minus: "case B- at steady (a = 3, to 202/gamma0, window 101-202/gamma0) is not developed: k* trend +1.63 +- 0.60, flux trend +0.88 +- 0.33 of their means (limit 0.5), n_eff 9.9 and 9.7 (at least 10); by 20/gamma0 blocks its flux is 0.027-0.036 over 20-100/gamma0 (ours), falls to 0.010 at 120-140 and climbs back to 0.029 at 180-200 (a lull inside the window): phi' 0.0200 +- 0.0027 against the paper's 0.0395 (-49%; tolerance 20% + 2 s.e. = 34%)"
       B_plus: "case B+ at steady (a = 3, to 202/gamma0, window 101-202/gamma0, developed by the criterion: k* trend -0.60 +- 0.39, flux trend -0.00 +- 0.33, n_eff 46 and 22): phi' 0.0148 +- 0.0017 against the paper's 0.0348 (-57%; tolerance 20% + 2 s.e. = 30%); by 20/gamma0 blocks 0.024 at 0-20 (ours) and 0.0095-0.0195 over the window; B 38% low, B- 49% low at the same rung"
     steady_a4:
-      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): phi' 0.0202 +- 0.0016 against the paper's 0.0326 (-38%; tolerance 30%), the flux of a = 3 (steady: 0.0203 +- 0.0012 over 100-300/gamma0, 0.0218 over 100-200/gamma0): resolution does not close the gap"
+      B: "case B at steady_a4 (a = 4, to 200/gamma0, window 100-200/gamma0, developed by the criterion: k* trend -0.09 +- 0.48, flux trend -0.33 +- 0.18, n_eff 54 and 35): phi' 0.0202 +- 0.0016 against the paper's 0.0326 (-38%; tolerance 30%), the flux of a = 3 (steady: 0.0203 +- 0.0011 over 101-303/gamma0, 0.0218 over 100-200/gamma0): resolution does not close the gap"
   unsupported: a smoke run lasts 1/gamma, before the bed moves or the liquid layer develops (profiles.yaml)
 z_rms:
   paper: 0.20
@@ -171,7 +171,7 @@ P_Fz_gt_1_min_theta_ge_0p15:
   reason: as P_Fz_gt_1_max_theta_le_0p1
   disagrees:
     steady:
-      "sweep Re 0.12, density ratio 4": "at steady (a = 3) the theta 0.15 run's bed comes to rest inside its window (not developed; 2% of the top 44 spheres moved more than 2a): its resolved vertical force never exceeds the net weight, P(F_z* > 1) = 0 against the paper's \"significant for theta >= 0.15\" (read as >= 0.01); above it P(F_z* > 1) is 3.3% at theta 0.3, 10% at 0.42, 20% at 0.64 and 28% at 0.8 (B's forces were not stored)"
+      "sweep Re 0.12, density ratio 4": "at steady (a = 3) the theta 0.15 run's bed comes to rest inside its window (not developed; 2% of the top 44 spheres moved more than 2a): its resolved vertical force never exceeds the net weight, P(F_z* > 1) = 0 against the paper's \"significant for theta >= 0.15\" (read as >= 0.01); above it P(F_z* > 1) is 3.3% at theta 0.3, 10% at 0.42, 20% at 0.64 and 28% at 0.8, 1.4% at 0.20 (B)"
   unsupported: >
     at quick P(F_z* > 1) is 0 at theta 0.15 and 0.20 and reaches 0.01 only at 0.64 (measured;
     the top-layer force PDFs of beds that have not settled)

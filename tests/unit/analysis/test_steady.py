@@ -125,12 +125,12 @@ def test_a_number_over_several_runs_is_made_from_kept_and_new_runs_together(tmp_
 
 
 def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_path):
-    """Runs joined before case_numbers.json existed (B and B2 of the stored folder) are in its
-    runs.csv only; their rows give a sweep what its onset reads (flux, its standard error, the
-    moving fraction, developed, the targets), so the Re 0.12 sweep counts B (its theta 0.20,
-    `same_as` it) among its runs instead of calling it not run; what needs their datasets (the
-    force statistics) stays missing, not zero. A (theta 0.10), joined again since with its
-    dataset, comes from the stored numbers, forces and all."""
+    """A run joined before case_numbers.json existed (B2 of the stored folder at steady) is in its
+    runs.csv only; its row gives what an onset reads (flux, its standard error, the moving
+    fraction, developed, the targets), and what needs its dataset (the force statistics) stays
+    missing, not zero. A (theta 0.10) and B (theta 0.20), joined again since with their datasets,
+    come from the stored numbers, forces and all, and the Re 0.12 sweep counts both (B `same_as`
+    its theta 0.20) among its runs instead of calling them not run."""
     import math
 
     from analysis.numbers import onset_intervals, with_aliases
@@ -140,14 +140,14 @@ def test_a_kept_run_without_stored_numbers_joins_its_sweep_through_its_row(tmp_p
         shutil.copy(p, tmp_path / p.name)
     runs = {r["case"]: r for r in _read(STORED / "runs.csv") if r["profile"] == "steady"}
     kept = stored_numbers(tmp_path, set(), "steady")
-    b = kept["B"]
-    assert b["solids_flow_rate"] == float(runs["B"]["solids_flow_rate"]) and b["developed"] is True
-    assert b["not_developed_because"] == runs["B"]["not_developed_because"]
-    assert kept["B2"]["solids_flow_rate"] == float(runs["B2"]["solids_flow_rate"])
-    assert (b["theta_target"], b["Re_target"]) == (0.20, 0.12)
-    assert math.isnan(b.get("P_Fz_gt_1", math.nan))
+    b2 = kept["B2"]
+    assert b2["solids_flow_rate"] == float(runs["B2"]["solids_flow_rate"]) and b2["developed"] is True
+    assert b2["not_developed_because"] == runs["B2"]["not_developed_because"]
+    assert (b2["theta_target"], b2["Re_target"]) == (0.20, 0.12)
+    assert math.isnan(b2.get("P_Fz_gt_1", math.nan))
     # the stored file's own numbers win over the row's
-    assert "P_Fz_gt_1" in kept["C"] and "P_Fz_gt_1" in kept["A"]
+    assert all("P_Fz_gt_1" in kept[c] for c in ("A", "B", "C"))
+    assert kept["B"]["solids_flow_rate"] == float(runs["B"]["solids_flow_rate"])
     sweep = onset_intervals(with_aliases(kept))[(0.12, 4.0)]
     # counted among the sweep's runs: B (0.20) and A (0.10), both developed, in its onset;
     # theta 0.15 left out as not developed
