@@ -158,7 +158,7 @@ def test_row_sum_scaling_accounts_for_a_neighbour_and_stays_stable_at_contact():
     residual/U after 300 steps: 1.25% against 4.9%)."""
     ib, scaled = _pair_in_flow("row_sum")
     n = len(ib.normals)
-    s0, ny = ib.step.scale[:n], ib.normals[:, 1]
+    s0, ny = ib.step.by_point(ib.step.scale)[:n], ib.normals[:, 1]  # the step keeps its points by slot
     facing, away = s0[ny > 0.95], s0[ny < -0.95]
     assert facing.mean() < 0.8 * away.mean()
     assert 1.6 < away.mean() < 2.0

@@ -91,6 +91,12 @@ class BlockForcing:
         KB.spread_slabs(F_, dV, i0, wts, pstart, origin, extent, order, starts, z_periodic, bn, field,
                         KB.slab_width(field.shape[1], bn, z_periodic, nt), nt)
 
+    def by_point(self, a: np.ndarray) -> np.ndarray:
+        """A per-point array of the step (by slot) in the points' own order, L = s n + p."""
+        out = np.empty_like(a)
+        out[self.porder] = a
+        return out
+
     # ------------------------------------------------------------------ the step
     def force(self, fluid, x, v, w, rho, residual):
         """solver.ibm.SphereBoundary.force on blocks: F, T on the spheres and the residual."""
@@ -119,10 +125,5 @@ class BlockForcing:
             # the point-by-point interpolation reads the same supports (i0, wts); the residual sums
             # over the points in their order, so what it reads leaves the slots
             K.interpolate(fluid.field, self.none, self.i0, self.wts, zp, self.Uf, self.none_out)
-            by_point = []
-            for a in (self.Us, self.Ustar, self.Uf):
-                b = np.empty_like(a)
-                b[self.porder] = a
-                by_point.append(b)
-            res = reduce.residual(*by_point, 0.5 / rho)
+            res = reduce.residual(self.by_point(self.Us), self.by_point(self.Ustar), self.by_point(self.Uf), 0.5 / rho)
         return self.F.copy(), self.T.copy(), res
