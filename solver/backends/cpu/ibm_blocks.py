@@ -94,12 +94,14 @@ def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, orig
             # the first planes first (the sort needs them all): X_z as surface_point makes it
             lo2 = 1 << 62
             hi2 = -(1 << 62)
+            finite = True
             for p in range(n):
-                fz = _first_plane(xc[s, 2], radius, normals[p, 2], hw)
+                fz, _, ok = _first_plane(xc[s, 2], radius, normals[p, 2], hw)
+                finite = finite and ok
                 lo2 = min(lo2, fz)
                 hi2 = max(hi2, fz)
             origin[s, 2] = lo2
-            if not (abs(xc[s, 2]) < 1e15) or hi2 - lo2 + m > bn:
+            if not finite or hi2 - lo2 + m > bn:
                 extent[s, 0] = extent[s, 1] = extent[s, 2] = 0
                 bad += 1
                 continue
@@ -108,24 +110,20 @@ def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, orig
             for l in range(bn + 1):
                 pstart[s, l] = 0
             for p in range(n):
-                pstart[s, _first_plane(xc[s, 2], radius, normals[p, 2], hw) - lo2 + 1] += 1
+                pstart[s, _first_plane(xc[s, 2], radius, normals[p, 2], hw)[0] - lo2 + 1] += 1
             for l in range(bn):
                 pstart[s, l + 1] += pstart[s, l]
             lo0 = lo1 = 1 << 62
             hi0 = hi1 = -(1 << 62)
-            finite = True
             for p in range(n):
-                l = _first_plane(xc[s, 2], radius, normals[p, 2], hw) - lo2
+                l = _first_plane(xc[s, 2], radius, normals[p, 2], hw)[0] - lo2
                 q = s * n + pstart[s, l]
                 pstart[s, l] += 1
                 porder[q] = s * n + p
                 surface_point(s, p, q, xc, vc, wc, normals, radius, X, Us)
                 for d in range(3):
-                    c = X[q, d] - 0.5
-                    if not (abs(c) < 1e15):
-                        c = 0.0  # non-finite: any index; the sphere is refused below
-                        finite = False
-                    first = int(math.ceil(c - hw))
+                    first, c, ok = _first_index(X[q, d], hw)
+                    finite = finite and ok
                     i0[q, d] = first
                     _weights(first - c, kind, m, wts, q, d)
                 lo0 = min(lo0, i0[q, 0])
@@ -149,13 +147,21 @@ def points_and_boxes(xc, vc, wc, normals, radius, kind, bn, X, Us, i0, wts, orig
 
 
 @njit(cache=True, inline="always")
-def _first_plane(xz, radius, nz, hw):
-    """The first plane of the support of a point at height xz + radius nz (surface_point's X_z,
-    the same operations; a non-finite height gives any plane: its sphere is refused)."""
-    c = (xz + radius * nz) - 0.5
-    if not (abs(c) < 1e15):
+def _first_index(x, hw):
+    """The first support index of a point at coordinate x, the offset c = x - 1/2 its weights are
+    taken from, and whether x is finite (if not, c = 0 and the index is any: the caller refuses
+    the sphere)."""
+    c = x - 0.5
+    ok = abs(c) < 1e15
+    if not ok:
         c = 0.0
-    return int(math.ceil(c - hw))
+    return int(math.ceil(c - hw)), c, ok
+
+
+@njit(cache=True, inline="always")
+def _first_plane(xz, radius, nz, hw):
+    """_first_index of the height xz + radius nz (surface_point's X_z, the same operations)."""
+    return _first_index(xz + radius * nz, hw)
 
 
 @njit(cache=True)
@@ -320,9 +326,9 @@ def _spread_slab(K0, K1, F, dV, i0, wts, pstart, n, origin, extent, order, start
                  ff, ii, jj):
     """field[:, K0:K1] += what the points spread there, a node's terms in the order of the plane
     kernel (_spread_plane): spheres by their box's first plane (unwrapped from K0 - bn + 1) and
-    index, a sphere's points by their support's first plane and index (their slots). Each point is visited
-    once per slab instead of once per plane. field has 3 components (F dV) or one (dV); ff is
-    its flat view."""
+    index, a sphere's points by their support's first plane and index (their slots). Each point
+    is visited once per slab instead of once per plane. field has 3 components (F dV) or one
+    (dV); ff is its flat view."""
     nc, nz, ny, nx = field.shape
     m = wts.shape[2]
     wf = wts.reshape(wts.size)
